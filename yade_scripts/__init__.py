@@ -1,0 +1,1 @@
+"""Everything that runs inside YADE: packings, materials, controllers, recorder, scene runner."""
