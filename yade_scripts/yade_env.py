@@ -15,8 +15,11 @@ import sys
 YADE_PY = "/usr/lib/x86_64-linux-gnu/yade-double/py"
 
 
-def import_yade(threads: int | None = None):
+def import_yade(threads: int | None = None, pypi_vtk: bool = True):
     """Import and return the ``yade`` package; ``threads`` sets OpenMP threads (before import).
+
+    ``pypi_vtk=False`` keeps PyPI vtk out of the process: needed when YADE's own VTKRecorder
+    writes files (with both VTKs loaded, VTKRecorder segfaulted at its first write, measured).
 
     OMP_WAIT_POLICY=PASSIVE is set because busy-waiting OpenMP threads made 2-thread runs 3-5x
     slower on these shared 2-core machines (../shared/docs/esys-to-yade.md).
@@ -26,10 +29,11 @@ def import_yade(threads: int | None = None):
     if threads is not None:
         os.environ["OMP_NUM_THREADS"] = str(int(threads))
     os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
-    try:  # PyPI vtk before YADE's Debian VTK, or the process crashes later
-        import vtk  # noqa: F401
-    except ImportError:
-        pass
+    if pypi_vtk:
+        try:  # PyPI vtk before YADE's Debian VTK, or the process crashes later
+            import vtk  # noqa: F401
+        except ImportError:
+            pass
     if not os.path.isdir(YADE_PY):
         raise ImportError(f"{YADE_PY} missing: install Debian's YADE with 'apt-get install -y yade'")
     if YADE_PY not in sys.path:

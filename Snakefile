@@ -1,0 +1,41 @@
+# Reproduction workflow of Komoroczi (2014). `snakemake --cores 2` reproduces everything at the
+# default preset; `snakemake --cores 2 results/figures/<name>.png` builds one figure.
+import os
+import sys
+from pathlib import Path
+
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+configfile: "config.yaml"
+
+ROOT = Path(workflow.basedir)
+sys.path.insert(0, str(ROOT / "workflow"))
+import specs  # noqa: E402
+
+# friendly check first (names the key and the allowed range), then Snakemake's own validation
+specs.validate_config(config)
+validate(config, str(ROOT / "workflow/schemas/config.schema.yaml"))
+
+PY = sys.executable  # the venv's interpreter: Debian python3.11, the one that loads YADE
+os.environ["PYTHONPATH"] = os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])
+os.environ.setdefault("NUMBA_CACHE_DIR", str(ROOT / ".numba_cache"))
+os.environ["OMP_WAIT_POLICY"] = "PASSIVE"
+
+PRESET = config["preset"]
+RUNS = {(s, v): specs.resolve(config, s, v, PRESET)
+        for s in config["scenes"] for v in config["scenes"][s]["variants"]}
+PACKINGS = {spec["packing_id"]: spec for spec in RUNS.values()}
+
+
+include: "workflow/rules/packing.smk"
+include: "workflow/rules/simulate.smk"
+include: "workflow/rules/analysis.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        [f"results/figures/{sc['figure']}.png" for sc in config["scenes"].values() if "figure" in sc],

@@ -1,0 +1,38 @@
+# Reproduction of Komoroczi (2014). `preset` picks the fidelity of every scene:
+#   smoke  - CI: seconds per scene;  quick - default: the whole reproduction on 2 cores in hours;
+#   paper  - the thesis's own sizes.
+# Override from the command line: snakemake --cores 2 --config preset=smoke
+# A scene = a family (how it is built, yade_scripts/scenes.py) + parameters (`base`), changed per
+# preset (`presets`) and per variant (`variants`); the resolved spec of each run is written to
+# results/runs/<scene>/<variant>/spec.json. Validated by workflow/schemas/config.schema.yaml.
+preset: quick
+threads_per_run: 1
+
+scenes:
+  # Issue 2's end-to-end chain: a bonded rectangular sample compressed between two walls.
+  bonded_compression:
+    family: bonded_compression
+    figure: fig_calib_compression
+    base:
+      seed: 1
+      packing: {width: 20.0, height: 40.0, r_min: 0.2, r_max: 1.0}
+      material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.01, tan_phi: 0.6,
+                 bond_detection_factor: 1.1}
+      loading: {strain_rate: 2.0e-5, t0: 200, t1: 1000}
+      run: {steps: 20000, dt_factor: 0.3, newton_damping: 0.2, record_every: 50,
+            events_every: 50, snapshot_every: 5000, vtk_every: 10000, checkpoint_every: 5000,
+            keep_checkpoints: 2, progress_seconds: 30, max_steps: 2000000, max_wall_s: 86400}
+      guards: {max_speed: 1.0}
+    presets:
+      smoke:
+        packing: {width: 10.0, height: 20.0}
+        loading: {strain_rate: 1.0e-4, t0: 100, t1: 500}
+        run: {steps: 3000, snapshot_every: 1000, vtk_every: 1500, checkpoint_every: 1000,
+              record_every: 20, events_every: 20, progress_seconds: 5}
+      quick: {}
+      paper:
+        packing: {width: 60.0, height: 120.0}
+        run: {steps: 60000, snapshot_every: 10000, vtk_every: 20000, checkpoint_every: 10000}
+    variants:
+      c0.01: {}
+      c0.02: {material: {cohesion: 0.02}}

@@ -1,0 +1,18 @@
+# Stage 3: pure reductions of run outputs to tables (analysis/).
+
+
+rule stress_strain:
+    input:
+        spec="results/runs/{scene}/{variant}/spec.json",
+        meta="results/runs/{scene}/{variant}/meta.json",
+        ts="results/runs/{scene}/{variant}/timeseries.csv",
+    output:
+        table="results/tables/{scene}/{variant}_stress_strain.csv",
+        summary="results/tables/{scene}/{variant}_summary.csv",
+    log:
+        "results/tables/{scene}/{variant}_stress_strain.log",
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/stress_strain_table.py"

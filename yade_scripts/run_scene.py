@@ -1,0 +1,265 @@
+"""Run one scene variant headless inside YADE (module mode: no network servers).
+
+Usage: python yade_scripts/run_scene.py --spec SPEC.json --packing PACKING.npz --out RUN_DIR
+       [--threads N]
+
+Exit codes: 0 reached the target step (or was already complete); 2 bad input; 3 diverged (a
+guard fired); 4 step or wall-time budget exceeded; 1 any other exception. On failure the partial
+outputs stay in RUN_DIR/work/ and RUN_DIR/FAILED.json names the cause.
+
+Resume: checkpoints are written every ``run.checkpoint_every`` steps to RUN_DIR/work/checkpoints;
+a re-run loads the latest one instead of starting over. A run whose meta.json says ``completed``
+for the same spec is not recomputed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+
+class Diverged(RuntimeError):
+    """A guard fired: NaN, kinetic-energy blow-up or a particle outside the domain."""
+
+
+class BudgetExceeded(RuntimeError):
+    """The run would exceed its step or wall-time budget."""
+
+
+def spec_hash(spec: dict) -> str:
+    return hashlib.sha256(json.dumps(spec, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def git_commit() -> str:
+    try:
+        return subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True,
+                              text=True, timeout=10).stdout.strip() or "unknown"
+    except Exception:  # noqa: BLE001 - metadata only
+        return "unknown"
+
+
+def write_json(path: Path, obj) -> None:
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(json.dumps(obj, indent=1, default=float))
+    os.replace(tmp, path)  # atomic: a kill never leaves half a file
+
+
+class Progress:
+    """Prints step, percent, steps/s and ETA at most every ``period`` seconds."""
+
+    def __init__(self, target: int, start: int, period: float):
+        self.target, self.start, self.period = target, start, period
+        self.t0 = self.last = time.time()
+
+    def __call__(self, step: int, force: bool = False) -> None:
+        now = time.time()
+        if not force and now - self.last < self.period:
+            return
+        self.last = now
+        rate = (step - self.start) / max(now - self.t0, 1e-9)
+        eta = (self.target - step) / rate if rate > 0 else float("inf")
+        print(f"[progress] step {step}/{self.target} ({100.0 * step / self.target:.1f} %) "
+              f"{rate:.0f} steps/s ETA {eta:.0f} s", flush=True)
+
+
+def check_guards(rec, info, guards, step: int) -> None:
+    """Raise Diverged naming the cause, the step and a particle id."""
+    st = rec.state()
+    pos, vel = st[:, 0:3], st[:, 3:6]
+    bad = ~np.isfinite(st).all(axis=1)
+    if bad.any():
+        k = int(np.flatnonzero(bad)[0])
+        raise Diverged(f"non-finite state at step {step}, particle id {rec.ids[k]}")
+    x0, x1, y0, y1 = info["domain"]
+    out = (pos[:, 0] < x0) | (pos[:, 0] > x1) | (pos[:, 1] < y0) | (pos[:, 1] > y1)
+    if out.any():
+        k = int(np.flatnonzero(out)[0])
+        raise Diverged(f"particle id {rec.ids[k]} left the domain {info['domain']} at step "
+                       f"{step} (position {pos[k, :2].tolist()})")
+    speed = np.sqrt((vel**2).sum(axis=1))
+    k = int(np.argmax(speed))
+    if speed[k] > guards["max_speed"]:
+        raise Diverged(f"kinetic blow-up at step {step}: particle id {rec.ids[k]} speed "
+                       f"{speed[k]:.3g} > guards.max_speed {guards['max_speed']}")
+
+
+def latest_checkpoint(ckdir: Path):
+    cks = sorted(ckdir.glob("ckpt_*.yade.gz"))
+    for ck in reversed(cks):
+        side = ck.with_name(ck.name.replace(".yade.gz", ".json"))
+        if side.exists():  # the sidecar is written last: a checkpoint without it is incomplete
+            return ck, json.loads(side.read_text())
+    return None, None
+
+
+def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
+    from yade_scripts.yade_env import import_yade
+
+    yade = import_yade(threads=threads, pypi_vtk=False)
+    import numba
+    from yade import O
+
+    from yade_scripts import materials
+    from yade_scripts.recorder import Recorder
+    from yade_scripts.scenes import FAMILIES
+
+    build, attach = FAMILIES[spec["family"]]
+    r = spec["run"]
+    target = int(r["steps"])
+    work = out / "work"
+    ckdir = work / "checkpoints"
+    ckdir.mkdir(parents=True, exist_ok=True)
+    t_start = time.time()
+
+    ck, side = latest_checkpoint(ckdir)
+    if ck is not None and side.get("spec_hash") != spec_hash(spec):
+        print(f"[run] checkpoint {ck.name} is for another spec: starting over", flush=True)
+        shutil.rmtree(ckdir)
+        ckdir.mkdir()
+        ck = side = None
+    if ck is not None:
+        O.load(str(ck))
+        info = side["info"]
+        resume_step = O.iter
+        print(f"[run] resuming from {ck.name} at step {resume_step}", flush=True)
+    else:
+        packing = dict(np.load(packing_path))
+        info = build(spec, O, packing)
+        if r["vtk_every"]:
+            from yade.wrapper import VTKRecorder
+
+            (out / "vtk").mkdir(exist_ok=True)
+            # YADE's own writer (Debian VTK): .vtu files that ParaView opens. Its "intr"
+            # recorder segfaulted in vtkXMLWriter::WriteCellDataAppendedData (gdb, YADE
+            # 2023.02a) depending on the environment: bonds go to the .npz snapshots instead.
+            O.engines = O.engines + [VTKRecorder(fileName=str(out / "vtk" / "scene-"),
+                                                 recorders=["spheres", "boxes"],
+                                                 iterPeriod=int(r["vtk_every"]))]
+        resume_step = None
+    ctrls = attach(spec, info)
+    rec = Recorder(O, out, {k: tuple(v) for k, v in info["walls"].items()}, info["particle_ids"],
+                   np.array(info["tags"]),
+                   np.array(side["bonds"]).reshape(-1, 2) if side else None)
+    if side:
+        rec.active[:] = np.array(side["active"], dtype=bool)
+    rec.open(resume_step)
+    # the step budget also bounds the wall time: refuse a run that cannot finish in time
+    if target > r["max_steps"]:
+        raise BudgetExceeded(f"run.steps = {target} exceeds run.max_steps = {r['max_steps']}")
+
+    prog = Progress(target, O.iter, r["progress_seconds"])
+    rec_every, ev_every = r["record_every"], r["events_every"]
+    snap_every, ck_every = r["snapshot_every"], r["checkpoint_every"]
+    if O.iter == 0:
+        rec.record(0)
+        rec.snapshot(0)
+    try:
+        while O.iter < target:
+            step = O.iter
+            for c in ctrls:
+                c.apply(O, step)
+            O.step()
+            step = O.iter
+            if step == 1:
+                materials.finish_bonding(O)
+                rec.init_bonds()
+            if step % ev_every == 0:
+                rec.scan_bonds(step)
+            if step % rec_every == 0 or step == target:
+                rec.record(step)
+                check_guards(rec, info, spec["guards"], step)
+            if snap_every and (step % snap_every == 0 or step == target):
+                rec.snapshot(step)
+            if ck_every and step % ck_every == 0 and step < target:
+                rec.flush()
+                name = f"ckpt_{step:09d}"
+                O.save(str(ckdir / f"{name}.yade.gz"))
+                write_json(ckdir / f"{name}.json", {
+                    "step": step, "spec_hash": spec_hash(spec), "info": info,
+                    "bonds": rec.bonds.tolist(), "active": rec.active.tolist(),
+                })
+                for old in sorted(ckdir.glob("ckpt_*"))[:-2 * r["keep_checkpoints"]]:
+                    old.unlink()
+            if time.time() - t_start > r["max_wall_s"]:
+                raise BudgetExceeded(f"wall time {time.time() - t_start:.0f} s > run.max_wall_s "
+                                     f"{r['max_wall_s']} at step {step}")
+            prog(step)
+    finally:
+        rec.flush()
+        rec.close()
+    prog(O.iter, force=True)
+    if O.iter != target:
+        raise RuntimeError(f"stopped at step {O.iter}, target {target}")
+    wall = time.time() - t_start
+    return {
+        "status": "completed",
+        "steps": int(O.iter),
+        "target_steps": target,
+        "resumed_from": resume_step,
+        "wall_s": wall,
+        "particle_steps_per_s": len(rec.ids) * (target - (resume_step or 0)) / max(wall, 1e-9),
+        "n_particles": len(rec.ids),
+        "dt": O.dt,
+        "versions": {"yade": yade.version, "numba": numba.__version__,
+                     "numpy": np.__version__, "python": sys.version.split()[0]},
+        "threads": threads,
+    }
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--spec", required=True, type=Path)
+    ap.add_argument("--packing", required=True, type=Path)
+    ap.add_argument("--out", required=True, type=Path)
+    ap.add_argument("--threads", type=int, default=1)
+    a = ap.parse_args(argv)
+    spec = json.loads(a.spec.read_text())
+    out = a.out
+    out.mkdir(parents=True, exist_ok=True)
+    meta_path = out / "meta.json"
+    if meta_path.exists():
+        old = json.loads(meta_path.read_text())
+        if old.get("status") == "completed" and old.get("spec_hash") == spec_hash(spec):
+            print(f"[run] {out} already completed: not recomputed", flush=True)
+            return 0
+    base = {"spec": spec, "spec_hash": spec_hash(spec), "seed": spec.get("seed"),
+            "git_commit": git_commit(), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+    (out / "FAILED.json").unlink(missing_ok=True)
+    try:
+        result = run(spec, a.packing, out, a.threads)
+    except Exception as exc:  # noqa: BLE001 - every failure is reported with its cause
+        code = 3 if isinstance(exc, Diverged) else 4 if isinstance(exc, BudgetExceeded) else 1
+        cause = f"{type(exc).__name__}: {exc}"
+        print(f"[run] FAILED ({cause}); partial outputs kept in {out / 'work'}", flush=True)
+        write_json(out / "FAILED.json", {**base, "status": "failed", "exit_code": code,
+                                         "cause": cause})
+        if code == 1:
+            raise
+        return code
+    work = out / "work"
+    for name in ("timeseries.csv", "events.csv"):
+        os.replace(work / name, out / name)
+    if not math.isfinite(result["wall_s"]):
+        return 1
+    write_json(meta_path, {**base, **result, "exit_code": 0})
+    shutil.rmtree(work / "checkpoints", ignore_errors=True)
+    print(f"[run] completed {result['steps']} steps in {result['wall_s']:.1f} s", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
