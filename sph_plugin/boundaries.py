@@ -70,7 +70,8 @@ def tank_walls(width: float, height: float, dx: float, n_layers: int, rho0: floa
 
 
 def set_wall_velocity(state: ParticleState, indices, velocity) -> None:
-    """Give boundary particles ``indices`` the wall velocity [m/s]; they move with it (x += v dt)."""
+    """Give boundary particles ``indices`` the wall velocity [m/s]; they move with it
+    (x += v dt)."""
     idx = np.asarray(indices)
     if np.any(state.kind[idx] == FLUID):
         raise ValueError("set_wall_velocity is for boundary or virtual particles")

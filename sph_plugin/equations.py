@@ -82,14 +82,17 @@ def tait_eos(kind, rho, rho0, b, gamma, c0, p_back, fluid_only, p, c):
 
 @nb.njit(parallel=True, cache=True)
 def boundary_fields(
-    kind, v, wall_acc, rho, p, c, nbr, ndx, nw, nn, body, extrapolate, noslip,
+    kind, v, wall_acc, rho, p, c, m, volume, nbr, ndx, nw, nn, body, extrapolate, noslip,
     rho0, b, gamma, c0, p_back, vvisc,
 ):
     """Pressure/density of non-fluid particles and the velocity they show to viscous terms.
 
     ``extrapolate``: Adami et al. (2012) pressure extrapolation from fluid neighbours, including
     the body force ``body`` [m/s^2] and the particle's own acceleration ``wall_acc`` [m/s^2];
-    density then from the inverse Tait EOS. Otherwise pressure from the particle's own density.
+    density then from the inverse Tait EOS, and the mass is set to ``rho * volume`` so the
+    particle keeps its lattice volume ``volume`` [m^d] (with a fixed mass a compressed wall would
+    show a smaller volume m/rho and push less, measured as +1.5 % pressure at the bottom of a
+    hydrostatic column). Otherwise pressure from the particle's own density.
     ``noslip``: ghost velocity ``2 v_w - <v_f>`` (Shepard average over fluid neighbours), else the
     particle's own velocity. Fluid rows just copy v into ``vvisc`` [m/s].
     """
@@ -139,6 +142,7 @@ def boundary_fields(
             else:
                 rho[i] = rho0
                 p[i] = p_back
+            m[i] = rho[i] * volume[i]
             ratio = rho[i] / rho0
             c[i] = c0 * math.sqrt(ratio ** (gamma - 1.0))
         for d in range(dim):
@@ -278,8 +282,10 @@ def rates(
                 if dim == 1:
                     a0 += mf * (tau[i, 0, 0] + tau[j, 0, 0]) * d0
                 elif dim == 2:
-                    a0 += mf * ((tau[i, 0, 0] + tau[j, 0, 0]) * d0 + (tau[i, 0, 1] + tau[j, 0, 1]) * d1)
-                    a1 += mf * ((tau[i, 1, 0] + tau[j, 1, 0]) * d0 + (tau[i, 1, 1] + tau[j, 1, 1]) * d1)
+                    a0 += mf * ((tau[i, 0, 0] + tau[j, 0, 0]) * d0
+                                + (tau[i, 0, 1] + tau[j, 0, 1]) * d1)
+                    a1 += mf * ((tau[i, 1, 0] + tau[j, 1, 0]) * d0
+                                + (tau[i, 1, 1] + tau[j, 1, 1]) * d1)
                 else:
                     for aa in range(3):
                         t = (tau[i, aa, 0] + tau[j, aa, 0]) * d0

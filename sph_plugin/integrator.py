@@ -124,6 +124,8 @@ class Solver:
         self.x0 = np.zeros((n, dim))
         self.v0 = np.zeros((n, dim))
         self.rho0 = np.zeros(n)
+        #: lattice volume of boundary/virtual particles [m^d], kept when their density changes
+        self.volume = state.m / np.where(state.kind == FLUID, state.rho, cfg.rho0)
         #: acceleration of boundary/virtual particles [m/s^2] used by the pressure extrapolation
         self.wall_acc = np.zeros((n, dim))
         self.time = 0.0
@@ -148,9 +150,9 @@ class Solver:
         eq.tait_eos(s.kind, s.rho, cfg.rho0, self.b, cfg.gamma, cfg.c0, cfg.background_pressure,
                     self._extrapolate, s.p, self.c)
         eq.boundary_fields(
-            s.kind, s.v, self.wall_acc, s.rho, s.p, self.c, nl.nbr, nl.ndx, nl.nw, nl.nn,
-            self.body, self._extrapolate, self._noslip, cfg.rho0, self.b, cfg.gamma, cfg.c0,
-            cfg.background_pressure, self.vvisc,
+            s.kind, s.v, self.wall_acc, s.rho, s.p, self.c, s.m, self.volume, nl.nbr, nl.ndx,
+            nl.nw, nl.nn, self.body, self._extrapolate, self._noslip, cfg.rho0, self.b,
+            cfg.gamma, cfg.c0, cfg.background_pressure, self.vvisc,
         )
         if self.visc_id == eq.VISC_STRAIN_RATE:
             eq.viscous_stress_over_rho2(s.kind, self.vvisc, s.rho, s.m, s.mu, nl.nbr, nl.ndx,
@@ -284,7 +286,7 @@ class Solver:
     def nbytes(self) -> int:
         """Memory held by the solver's work arrays, neighbour list and state [bytes]."""
         own = (self.acc, self.xdot, self.drho, self.vvisc, self.c, self.tau, self.x0, self.v0,
-               self.rho0, self.wall_acc)
+               self.rho0, self.wall_acc, self.volume)
         st = self.state.as_dict().values()
         return sum(a.nbytes for a in own) + sum(a.nbytes for a in st) + self.nlist.nbytes()
 

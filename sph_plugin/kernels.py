@@ -9,7 +9,9 @@ Kernels (identified by an integer so the numba loops branch instead of being rec
 
 * ``QUINTIC`` - quintic spline of Morris et al. (1997), the thesis kernel (digest 2, eq. 6-1),
   support 3h: ``w = (3-q)^5 - 6(2-q)^5 + 15(1-q)^5`` (each bracket only where positive),
-  ``sigma = 1/120, 7/(478 pi), 3/(359 pi)`` in 1D/2D/3D.
+  ``sigma = 1/120, 7/(478 pi), 1/(120 pi)`` in 1D/2D/3D. The thesis (and the digest) quote
+  ``3/(359 pi)`` in 3D, which integrates to 1.0028, not 1; the exact value 1/(120 pi) is used
+  (checked by quadrature in ``tests/test_sph_kernels.py``).
 * ``CUBIC`` - cubic B-spline (Monaghan & Lattanzio 1985), support 2h:
   ``w = 1 - 1.5 q^2 + 0.75 q^3`` (q<1), ``0.25 (2-q)^3`` (1<=q<2),
   ``sigma = 2/3, 10/(7 pi), 1/pi``.
@@ -34,7 +36,7 @@ KERNEL_IDS = {"quintic": QUINTIC, "cubic": CUBIC, "wendland_c2": WENDLAND_C2}
 SUPPORT = {QUINTIC: 3.0, CUBIC: 2.0, WENDLAND_C2: 2.0}
 
 _SIGMA = {
-    QUINTIC: (1.0 / 120.0, 7.0 / (478.0 * math.pi), 3.0 / (359.0 * math.pi)),
+    QUINTIC: (1.0 / 120.0, 7.0 / (478.0 * math.pi), 1.0 / (120.0 * math.pi)),
     CUBIC: (2.0 / 3.0, 10.0 / (7.0 * math.pi), 1.0 / math.pi),
     WENDLAND_C2: (5.0 / 8.0, 7.0 / (4.0 * math.pi), 21.0 / (16.0 * math.pi)),
 }
