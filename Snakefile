@@ -1,6 +1,5 @@
 # Reproduction workflow of Komoroczi (2014). `snakemake --cores 2` reproduces everything at the
 # default preset; `snakemake --cores 2 results/figures/<name>.png` builds one figure.
-import os
 import sys
 from pathlib import Path
 
@@ -8,9 +7,10 @@ from snakemake.utils import min_version, validate
 
 min_version("9.0")
 
-configfile: "config.yaml"
-
 ROOT = Path(workflow.basedir)
+
+# the repository's config (also under --directory); --configfile/--config override it
+configfile: str(ROOT / "config.yaml")
 sys.path.insert(0, str(ROOT / "workflow"))
 import specs  # noqa: E402
 
@@ -19,9 +19,7 @@ specs.validate_config(config)
 validate(config, str(ROOT / "workflow/schemas/config.schema.yaml"))
 
 PY = sys.executable  # the venv's interpreter: Debian python3.11, the one that loads YADE
-os.environ["PYTHONPATH"] = os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])
-os.environ.setdefault("NUMBA_CACHE_DIR", str(ROOT / ".numba_cache"))
-os.environ["OMP_WAIT_POLICY"] = "PASSIVE"
+specs.setup_environment(ROOT)  # PYTHONPATH, NUMBA_CACHE_DIR, OMP_WAIT_POLICY for every job
 
 PRESET = config["preset"]
 RUNS = {(s, v): specs.resolve(config, s, v, PRESET)

@@ -11,7 +11,9 @@ import numpy as np
 import pandas as pd
 
 
-def stress_strain(ts: pd.DataFrame, width: float, top: str = "top", bottom: str = "bottom") -> pd.DataFrame:
+def stress_strain(
+    ts: pd.DataFrame, width: float, top: str = "top", bottom: str = "bottom"
+) -> pd.DataFrame:
     """Table ``step, time, strain, stress, n_broken`` from a run's time series.
 
     The stress is the mean of the two walls' reactions (they differ by inertia only): the top
@@ -20,10 +22,15 @@ def stress_strain(ts: pd.DataFrame, width: float, top: str = "top", bottom: str 
     gap = ts[f"{top}_pos"] - ts[f"{bottom}_pos"]
     h0 = float(gap.iloc[0])
     f = 0.5 * (ts[f"{top}_force"] - ts[f"{bottom}_force"])
-    return pd.DataFrame({
-        "step": ts["step"], "time": ts["time"], "strain": (h0 - gap) / h0,
-        "stress": f / width, "n_broken": ts["n_broken"],
-    })
+    return pd.DataFrame(
+        {
+            "step": ts["step"],
+            "time": ts["time"],
+            "strain": (h0 - gap) / h0,
+            "stress": f / width,
+            "n_broken": ts["n_broken"],
+        }
+    )
 
 
 def modulus_and_peak(ss: pd.DataFrame, fit_fraction: float = 0.3) -> dict:
@@ -39,6 +46,9 @@ def modulus_and_peak(ss: pd.DataFrame, fit_fraction: float = 0.3) -> dict:
         slope, icpt = np.polyfit(sel["strain"], sel["stress"], 1)
     else:
         slope = float("nan")
-    return {"young_modulus": float(slope), "peak_stress": peak,
-            "peak_strain": float(ss["strain"].iloc[i_peak]),
-            "n_broken_final": int(ss["n_broken"].iloc[-1])}
+    return {
+        "young_modulus": float(slope),
+        "peak_stress": peak,
+        "peak_strain": float(ss["strain"].iloc[i_peak]),
+        "n_broken_final": int(ss["n_broken"].iloc[-1]),
+    }

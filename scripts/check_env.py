@@ -13,10 +13,10 @@ if sys.version_info[:2] != (3, 11) or sys.base_prefix != "/usr":
     )
 
 try:
-    import vtk  # noqa: F401  (PyPI vtk must be loaded before YADE's Debian VTK)
     import numba
     import pandas  # noqa: F401
     import pyvista  # noqa: F401
+    import vtk  # noqa: F401  (PyPI vtk must be loaded before YADE's Debian VTK)
 except ImportError as exc:
     sys.exit(f"check_env: {exc}; run 'make test' (or scripts/setup.sh) to install the venv")
 
@@ -39,4 +39,5 @@ def _probe(n):
 
 if _probe(10) != 45.0:
     sys.exit("check_env: numba gave a wrong answer inside the YADE process")
-print(f"check_env: ok (YADE {yade.version}, numba {numba.__version__}, python {sys.version.split()[0]})")
+py = sys.version.split()[0]
+print(f"check_env: ok (YADE {yade.version}, numba {numba.__version__}, python {py})")

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import copy
 import math
+import os
 from pathlib import Path
 
 import yaml
@@ -20,9 +21,20 @@ REQUIRED = {
     "packing": ["width", "height", "r_min", "r_max"],
     "material": ["young", "poisson", "density", "cohesion", "tan_phi", "bond_detection_factor"],
     "loading": ["strain_rate", "t0", "t1"],
-    "run": ["steps", "dt_factor", "newton_damping", "record_every", "events_every",
-            "snapshot_every", "vtk_every", "checkpoint_every", "keep_checkpoints",
-            "progress_seconds", "max_steps", "max_wall_s"],
+    "run": [
+        "steps",
+        "dt_factor",
+        "newton_damping",
+        "record_every",
+        "events_every",
+        "snapshot_every",
+        "vtk_every",
+        "checkpoint_every",
+        "keep_checkpoints",
+        "progress_seconds",
+        "max_steps",
+        "max_wall_s",
+    ],
     "guards": ["max_speed"],
 }
 
@@ -35,8 +47,12 @@ def _describe(schema: dict) -> str:
     parts = []
     if "enum" in schema:
         parts.append(f"one of {schema['enum']}")
-    for k, txt in (("minimum", ">= {}"), ("exclusiveMinimum", "> {}"), ("maximum", "<= {}"),
-                   ("exclusiveMaximum", "< {}")):
+    for k, txt in (
+        ("minimum", ">= {}"),
+        ("exclusiveMinimum", "> {}"),
+        ("maximum", "<= {}"),
+        ("exclusiveMaximum", "< {}"),
+    ):
         if k in schema:
             parts.append(txt.format(schema[k]))
     if "type" in schema:
@@ -64,7 +80,9 @@ def validate_config(config: dict) -> None:
             msgs.append(f"{key}: {err.message}" + (f"; allowed keys: {allowed}" if allowed else ""))
         else:
             rng = _describe(sub)
-            msgs.append(f"{key} = {err.instance!r}: {err.message}" + (f" (allowed: {rng})" if rng else ""))
+            msgs.append(
+                f"{key} = {err.instance!r}: {err.message}" + (f" (allowed: {rng})" if rng else "")
+            )
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
     for name in config["scenes"]:
@@ -76,7 +94,11 @@ def validate_config(config: dict) -> None:
 def deep_merge(a: dict, b: dict) -> dict:
     out = copy.deepcopy(a)
     for k, v in (b or {}).items():
-        out[k] = deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else copy.deepcopy(v)
+        out[k] = (
+            deep_merge(out[k], v)
+            if isinstance(v, dict) and isinstance(out.get(k), dict)
+            else copy.deepcopy(v)
+        )
     return out
 
 
@@ -98,20 +120,70 @@ def resolve(config: dict, scene: str, variant: str, preset: str | None = None) -
                 raise ConfigError(f"{where}: missing key {block}.{k}")
     p = spec["packing"]
     if p["r_min"] > p["r_max"]:
-        raise ConfigError(f"{where}: packing.r_min = {p['r_min']} must be <= packing.r_max = {p['r_max']}")
+        raise ConfigError(
+            f"{where}: packing.r_min = {p['r_min']} must be <= packing.r_max = {p['r_max']}"
+        )
     if 4 * p["r_max"] > min(p["width"], p["height"]):
-        raise ConfigError(f"{where}: packing.width and height must be >= 4 r_max = {4 * p['r_max']}")
-    est = 0.8 * p["width"] * p["height"] / (math.pi * (p["r_min"] ** 2 + p["r_min"] * p["r_max"] + p["r_max"] ** 2) / 3)
+        raise ConfigError(
+            f"{where}: packing.width and height must be >= 4 r_max = {4 * p['r_max']}"
+        )
+    est = (
+        0.8
+        * p["width"]
+        * p["height"]
+        / (math.pi * (p["r_min"] ** 2 + p["r_min"] * p["r_max"] + p["r_max"] ** 2) / 3)
+    )
     if est < 10:
-        raise ConfigError(f"{where}: the packing would hold ~{est:.0f} particles (< 10); enlarge packing.width/height")
+        raise ConfigError(
+            f"{where}: the packing would hold ~{est:.0f} particles (< 10); "
+            "enlarge packing.width/height"
+        )
     if "n_particles" in p and est < p["n_particles"]:
-        raise ConfigError(f"{where}: packing of {p['width']} x {p['height']} holds ~{est:.0f} particles < packing.n_particles = {p['n_particles']}")
+        raise ConfigError(
+            f"{where}: packing of {p['width']} x {p['height']} holds ~{est:.0f} particles "
+            f"< packing.n_particles = {p['n_particles']}"
+        )
     ld = spec["loading"]
     if ld["t1"] < ld["t0"]:
         raise ConfigError(f"{where}: loading.t1 = {ld['t1']} must be >= loading.t0 = {ld['t0']}")
     if spec["run"]["steps"] > spec["run"]["max_steps"]:
-        raise ConfigError(f"{where}: run.steps = {spec['run']['steps']} exceeds run.max_steps = {spec['run']['max_steps']}")
+        raise ConfigError(
+            f"{where}: run.steps = {spec['run']['steps']} exceeds "
+            f"run.max_steps = {spec['run']['max_steps']}"
+        )
     seed = int(spec.get("seed", 1))
-    spec.update({"scene": scene, "variant": variant, "preset": preset, "family": sc["family"],
-                 "seed": seed, "packing_id": packing_id(p, seed)})
+    spec.update(
+        {
+            "scene": scene,
+            "variant": variant,
+            "preset": preset,
+            "family": sc["family"],
+            "seed": seed,
+            "packing_id": packing_id(p, seed),
+        }
+    )
     return spec
+
+
+def setup_environment(root: Path) -> None:
+    """Environment every job inherits: the repository on PYTHONPATH (analysis/, sph_plugin/),
+    a project numba cache, and passive OpenMP waiting (busy-waiting threads made 2-thread runs
+    3-5x slower on 2-core machines)."""
+    env = os.environ
+    env["PYTHONPATH"] = os.pathsep.join(p for p in (str(root), env.get("PYTHONPATH", "")) if p)
+    env.setdefault("NUMBA_CACHE_DIR", str(Path(root) / ".numba_cache"))
+    env["OMP_WAIT_POLICY"] = "PASSIVE"
+
+
+def variant_files(config: dict, scene: str, pattern: str) -> list[str]:
+    """``pattern`` formatted with scene and each variant of the scene, in config order."""
+    return [pattern.format(scene=scene, variant=v) for v in config["scenes"][scene]["variants"]]
+
+
+def figure_scenes(config: dict, family: str) -> dict[str, str]:
+    """figure name -> scene, for the scenes of ``family`` that name a figure."""
+    return {
+        sc["figure"]: s
+        for s, sc in config["scenes"].items()
+        if sc["family"] == family and "figure" in sc
+    }

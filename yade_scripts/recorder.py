@@ -1,7 +1,8 @@
 """The one recorder every scene uses: time series, bond-break events, snapshots (model units).
 
 Files (see README "Run directory contract"):
-- ``work/timeseries.csv``: step, time, ``<wall>_pos`` and ``<wall>_force`` (normal component),
+- ``work/timeseries.csv``: step, time, ``<wall>_pos`` (inner face) and ``<wall>_force`` (normal
+  component of the force the particles exert on the wall),
   kinetic energy, active and broken bond counts, every ``record_every`` steps;
 - ``work/events.csv``: one row per broken bond: step (the scan that found it), ids, midpoint,
   unit normal (centre to centre), mode (``tensile`` if the pair no longer touches, else
@@ -27,14 +28,24 @@ def truncate_csv(path: Path, last_step: int) -> None:
     lines = path.read_text().splitlines(keepends=True)
     if not lines:
         return
-    keep = [lines[0]] + [ln for ln in lines[1:] if ln.strip() and int(ln.split(",", 1)[0]) <= last_step]
+    keep = [lines[0]] + [
+        ln for ln in lines[1:] if ln.strip() and int(ln.split(",", 1)[0]) <= last_step
+    ]
     path.write_text("".join(keep))
 
 
 class Recorder:
-    def __init__(self, O, out: Path, walls: dict[str, tuple[int, int]], particle_ids: list[int],
-                 tags: np.ndarray, bonds: np.ndarray | None = None):
-        """``walls``: name -> (body id, axis). ``particle_ids`` as Python ints."""
+    def __init__(
+        self,
+        O,
+        out: Path,
+        walls: dict[str, tuple[int, int, float]],
+        particle_ids: list[int],
+        tags: np.ndarray,
+        bonds: np.ndarray | None = None,
+    ):
+        """``walls``: name -> (body id, normal axis, centre-to-inner-face offset); the recorded
+        ``<wall>_pos`` is the inner face, the surface the particles touch."""
         from yade.wrapper import Subdomain
 
         self.O = O
@@ -105,8 +116,9 @@ class Recorder:
             nrm = d / dist if dist > 0 else d
             touching = dist < O.bodies[i].shape.radius + O.bodies[j].shape.radius
             mode = "shear" if (inter is not None and inter.isReal and touching) else "tensile"
-            self._evw.writerow([step, i, j, 0.5 * (pi_[0] + pj[0]), 0.5 * (pi_[1] + pj[1]),
-                                nrm[0], nrm[1], mode])
+            self._evw.writerow(
+                [step, i, j, 0.5 * (pi_[0] + pj[0]), 0.5 * (pi_[1] + pj[1]), nrm[0], nrm[1], mode]
+            )
             n += 1
         return n
 
@@ -116,8 +128,8 @@ class Recorder:
 
         O = self.O
         row = {"step": step, "time": O.time}
-        for name, (bid, axis) in self.walls.items():
-            row[f"{name}_pos"] = O.bodies[bid].state.pos[axis]
+        for name, (bid, axis, face) in self.walls.items():
+            row[f"{name}_pos"] = O.bodies[bid].state.pos[axis] + face
             row[f"{name}_force"] = O.forces.f(bid)[axis]
         row["kinetic_energy"] = utils.kineticEnergy()
         row["n_bonds"] = int(self.active.sum())
@@ -134,8 +146,16 @@ class Recorder:
         st = self.state()
         path = self.out / "snapshots" / f"snap_{step:09d}.npz"
         np.savez_compressed(
-            path, step=step, time=self.O.time, ids=np.array(self.ids), pos=st[:, 0:3],
-            radius=self.radius, vel=st[:, 3:6], angvel=st[:, 6:9], ori=st[:, 9:13],
-            tag=self.tags, bonds=self.bonds[self.active],
+            path,
+            step=step,
+            time=self.O.time,
+            ids=np.array(self.ids),
+            pos=st[:, 0:3],
+            radius=self.radius,
+            vel=st[:, 3:6],
+            angvel=st[:, 6:9],
+            ori=st[:, 9:13],
+            tag=self.tags,
+            bonds=self.bonds[self.active],
         )
         return path

@@ -194,6 +194,11 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                 })
                 for old in sorted(ckdir.glob("ckpt_*"))[:-2 * r["keep_checkpoints"]]:
                     old.unlink()
+                # continue from the file just written, exactly as a resumed run does: loading
+                # rebuilds the collider and the interaction order, and without this reload a
+                # resumed run drifted from an uninterrupted one by 1e-3 (bond breaks amplify
+                # round-off). With it, both follow the same arithmetic.
+                O.load(str(ckdir / f"{name}.yade.gz"))
             if time.time() - t_start > r["max_wall_s"]:
                 raise BudgetExceeded(f"wall time {time.time() - t_start:.0f} s > run.max_wall_s "
                                      f"{r['max_wall_s']} at step {step}")

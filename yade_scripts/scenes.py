@@ -50,7 +50,8 @@ def build_bonded_compression(spec, O, packing) -> dict:
                                    spec["run"]["newton_damping"])
     O.dt = spec["run"]["dt_factor"] * utils.PWaveTimeStep()
     return {
-        "walls": {"bottom": [bottom, 1], "top": [top, 1]},
+        # [body id, normal axis, offset from the box centre to its inner face]
+        "walls": {"bottom": [bottom, 1, t], "top": [top, 1, -t]},
         "particle_ids": pids,
         "tags": [0] * len(pids),
         "height0": ymax - ymin,

@@ -35,7 +35,9 @@ def import_yade(threads: int | None = None, pypi_vtk: bool = True):
         except ImportError:
             pass
     if not os.path.isdir(YADE_PY):
-        raise ImportError(f"{YADE_PY} missing: install Debian's YADE with 'apt-get install -y yade'")
+        raise ImportError(
+            f"{YADE_PY} missing: install Debian's YADE with 'apt-get install -y yade'"
+        )
     if YADE_PY not in sys.path:
         sys.path.insert(1, YADE_PY)
     import yade  # noqa: E402

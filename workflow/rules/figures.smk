@@ -1,15 +1,7 @@
 # Stage 4: figures, thin plotting over analysis tables: results/figures/<figure>.png
 
-
 # scenes that name a stress-strain figure in config.yaml (`figure:`)
-STRESS_STRAIN_FIGURES = {sc["figure"]: s for s, sc in config["scenes"].items()
-                         if sc["family"] == "bonded_compression" and "figure" in sc}
-
-
-def _variant_tables(wc, kind):
-    scene = STRESS_STRAIN_FIGURES[wc.name]
-    return [f"results/tables/{scene}/{v}_{kind}.csv" for v in config["scenes"][scene]["variants"]]
-
+STRESS_STRAIN_FIGURES = specs.figure_scenes(config, "bonded_compression")
 
 localrules:
     figure_stress_strain,
@@ -17,8 +9,11 @@ localrules:
 
 rule figure_stress_strain:
     input:
-        tables=lambda wc: _variant_tables(wc, "stress_strain"),
-        summaries=lambda wc: _variant_tables(wc, "summary"),
+        tables=lambda wc: specs.variant_files(
+            config, STRESS_STRAIN_FIGURES[wc.name],
+            "results/tables/{scene}/{variant}_stress_strain.csv"),
+        summaries=lambda wc: specs.variant_files(
+            config, STRESS_STRAIN_FIGURES[wc.name], "results/tables/{scene}/{variant}_summary.csv"),
     output:
         "results/figures/{name}.png",
     wildcard_constraints:

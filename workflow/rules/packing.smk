@@ -9,6 +9,7 @@ rule packing:
         p=lambda wc: PACKINGS[wc.pid]["packing"],
         seed=lambda wc: PACKINGS[wc.pid]["seed"],
         script=ROOT / "yade_scripts/make_packing.py",
+        py=PY,
     log:
         "results/packings/{pid}.log",
     threads: 1
@@ -16,6 +17,6 @@ rule packing:
         mem_mb=4000,
         runtime=30,
     shell:
-        "{PY} {params.script} --width {params.p[width]} --height {params.p[height]}"
+        "{params.py} {params.script} --width {params.p[width]} --height {params.p[height]}"
         " --r-min {params.p[r_min]} --r-max {params.p[r_max]} --seed {params.seed}"
         " --out {output.npz} > {log} 2>&1"

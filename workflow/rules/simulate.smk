@@ -13,11 +13,8 @@ rule spec:
         spec=lambda wc: RUNS[(wc.scene, wc.variant)],
     log:
         "results/runs/{scene}/{variant}/spec.log",
-    run:
-        import json
-
-        Path(output[0]).write_text(json.dumps(params.spec, indent=1, sort_keys=True))
-        Path(log[0]).write_text("spec written\n")
+    script:
+        "../scripts/write_spec.py"
 
 
 rule simulate:
@@ -29,8 +26,9 @@ rule simulate:
         timeseries="results/runs/{scene}/{variant}/timeseries.csv",
         events="results/runs/{scene}/{variant}/events.csv",
     params:
-        out="results/runs/{scene}/{variant}",
+        out=lambda wc, output: str(Path(output.meta).parent),
         script=ROOT / "yade_scripts/run_scene.py",
+        py=PY,
     log:
         "results/runs/{scene}/{variant}/run.log",
     threads: config.get("threads_per_run", 1)
@@ -38,5 +36,5 @@ rule simulate:
         mem_mb=8000,
         runtime=1440,
     shell:
-        "OMP_NUM_THREADS={threads} {PY} {params.script} --spec {input.spec}"
+        "OMP_NUM_THREADS={threads} {params.py} {params.script} --spec {input.spec}"
         " --packing {input.packing} --out {params.out} --threads {threads} >> {log} 2>&1"

@@ -1,0 +1,57 @@
+"""Shared fixtures: the repository root, the venv interpreter, a small packing and spec."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PY = sys.executable
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "workflow"))
+
+
+def run_env() -> dict:
+    env = dict(os.environ)
+    env["OMP_NUM_THREADS"] = "1"
+    env["OMP_WAIT_POLICY"] = "PASSIVE"
+    env.setdefault("NUMBA_CACHE_DIR", str(ROOT / ".numba_cache"))
+    return env
+
+
+@pytest.fixture(scope="session")
+def small_packing(tmp_path_factory) -> Path:
+    """A 16 x 32 packing (~300 discs), generated once per session through the CLI."""
+    out = tmp_path_factory.mktemp("packing") / "p.npz"
+    subprocess.run([PY, str(ROOT / "yade_scripts/make_packing.py"), "--width", "16", "--height",
+                    "32", "--r-min", "0.2", "--r-max", "1.0", "--seed", "7", "--out", str(out)],
+                   check=True, env=run_env(), capture_output=True, timeout=300)
+    return out
+
+
+def small_spec(**run) -> dict:
+    """A resolved bonded-compression spec from config.yaml's smoke preset, run keys overridden."""
+    import specs
+    import yaml
+
+    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    spec = specs.resolve(cfg, "bonded_compression", "c0.01", "smoke")
+    spec["packing"].update({"width": 16.0, "height": 32.0})
+    spec["run"].update(run)
+    return spec
+
+
+def run_scene(spec: dict, packing: Path, out: Path, wait: bool = True, **kw):
+    sp = out.parent / f"{out.name}_spec.json"
+    sp.write_text(json.dumps(spec))
+    cmd = [PY, str(ROOT / "yade_scripts/run_scene.py"), "--spec", str(sp), "--packing",
+           str(packing), "--out", str(out), "--threads", "1"]
+    if not wait:
+        return subprocess.Popen(cmd, env=run_env(), stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, text=True, **kw)
+    return subprocess.run(cmd, env=run_env(), capture_output=True, text=True, timeout=600, **kw)

@@ -1,0 +1,155 @@
+"""The YADE scene runner: run contract, determinism, resume after a kill, guards, no sockets."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from conftest import run_scene, small_spec
+
+pytestmark = pytest.mark.yade
+
+STEPS = 6000
+
+
+def final_snapshot(out: Path) -> dict:
+    snaps = sorted((out / "snapshots").glob("snap_*.npz"))
+    return dict(np.load(snaps[-1]))
+
+
+@pytest.fixture(scope="module")
+def reference(small_packing, tmp_path_factory):
+    out = tmp_path_factory.mktemp("ref") / "run"
+    spec = small_spec(steps=STEPS, checkpoint_every=1000, snapshot_every=2000, vtk_every=3000)
+    r = run_scene(spec, small_packing, out)
+    assert r.returncode == 0, r.stdout + r.stderr
+    return spec, out
+
+
+def test_run_contract(reference):
+    spec, out = reference
+    meta = json.loads((out / "meta.json").read_text())
+    assert meta["status"] == "completed" and meta["steps"] == STEPS == meta["target_steps"]
+    assert meta["spec"] == spec and meta["seed"] == spec["seed"]
+    for k in ("yade", "numba", "numpy"):
+        assert meta["versions"][k]
+    assert meta["wall_s"] > 0 and meta["git_commit"]
+    ts = pd.read_csv(out / "timeseries.csv")
+    assert ts["step"].iloc[-1] == STEPS and ts["step"].is_monotonic_increasing
+    assert {"top_pos", "top_force", "bottom_force", "kinetic_energy", "n_bonds"} <= set(ts)
+    # the top wall follows its displacement ramp exactly (kinematic wall)
+    ld = spec["loading"]
+    v = ld["strain_rate"] * (ts["top_pos"].iloc[0] - ts["bottom_pos"].iloc[0])
+    # (ramp: distance = v dt [(t1 - t0)/2 + (steps - t1)] after t1, for steps counted from 0)
+    travel = ts["top_pos"].iloc[0] - ts["top_pos"].iloc[-1]
+    dt = meta["dt"]
+    expect = v * dt * (0.5 * (ld["t1"] - ld["t0"]) + (STEPS - ld["t1"]))
+    assert travel == pytest.approx(expect, rel=2e-3)
+    ev = pd.read_csv(out / "events.csv")
+    assert set(ev["mode"]) <= {"tensile", "shear"}
+    assert len(ev) == ts["n_broken"].iloc[-1]
+    snap = final_snapshot(out)
+    assert snap["pos"].shape == (len(snap["ids"]), 3) and np.all(snap["pos"][:, 2] == 0.0)
+    assert snap["bonds"].shape[1] == 2
+    assert list((out / "vtk").glob("scene-spheres.*.vtu"))
+    assert not (out / "work" / "checkpoints").exists()  # cleaned after success
+
+
+def test_completed_run_not_recomputed(reference, small_packing):
+    spec, out = reference
+    before = (out / "meta.json").stat().st_mtime_ns
+    r = run_scene(spec, small_packing, out)
+    assert r.returncode == 0 and "already completed" in r.stdout
+    assert (out / "meta.json").stat().st_mtime_ns == before
+
+
+def test_same_seed_same_outputs(reference, small_packing, tmp_path):
+    spec, out = reference
+    r = run_scene(spec, small_packing, tmp_path / "again")
+    assert r.returncode == 0
+    assert (tmp_path / "again" / "timeseries.csv").read_text() == (
+        out / "timeseries.csv"
+    ).read_text()
+    assert (tmp_path / "again" / "events.csv").read_text() == (out / "events.csv").read_text()
+    a, b = final_snapshot(out), final_snapshot(tmp_path / "again")
+    assert np.array_equal(a["pos"], b["pos"]) and np.array_equal(a["bonds"], b["bonds"])
+
+
+def test_killed_run_resumes_to_same_state(reference, small_packing, tmp_path):
+    spec, out = reference
+    run = tmp_path / "killed"
+    proc = run_scene(spec, small_packing, run, wait=False)
+    side = run / "work" / "checkpoints" / "ckpt_000003000.json"
+    t0 = time.time()
+    while not side.exists():
+        assert proc.poll() is None, "run finished before it could be killed"
+        assert time.time() - t0 < 120
+        time.sleep(0.005)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert not (run / "meta.json").exists()
+    r = run_scene(spec, small_packing, run)
+    assert r.returncode == 0, r.stdout
+    assert "resuming from ckpt_" in r.stdout
+    a, b = final_snapshot(out), final_snapshot(run)
+    # same final state as the uninterrupted run (positions of every disc)
+    np.testing.assert_allclose(b["pos"], a["pos"], rtol=0, atol=1e-9)
+    ta, tb = pd.read_csv(out / "timeseries.csv"), pd.read_csv(run / "timeseries.csv")
+    assert list(ta["step"]) == list(tb["step"])  # no duplicated or lost rows
+    np.testing.assert_allclose(tb["top_force"], ta["top_force"], rtol=1e-6, atol=1e-12)
+
+
+def test_divergence_stops_with_cause_and_keeps_partial_outputs(small_packing, tmp_path):
+    spec = small_spec(steps=3000)
+    spec["guards"]["max_speed"] = 1e-9  # any motion counts as a blow-up
+    out = tmp_path / "div"
+    r = run_scene(spec, small_packing, out)
+    assert r.returncode == 3
+    failed = json.loads((out / "FAILED.json").read_text())
+    assert "kinetic blow-up" in failed["cause"] and "particle id" in failed["cause"]
+    assert not (out / "meta.json").exists()
+    assert len(pd.read_csv(out / "work" / "timeseries.csv")) >= 1
+
+
+def _listening_inodes() -> set[str]:
+    inodes = set()
+    for f in ("/proc/net/tcp", "/proc/net/tcp6", "/proc/net/udp", "/proc/net/udp6"):
+        if not os.path.exists(f):
+            continue
+        for line in Path(f).read_text().splitlines()[1:]:
+            cols = line.split()
+            # TCP state 0A = LISTEN; any bound UDP socket counts too
+            if "tcp" in f and cols[3] != "0A":
+                continue
+            inodes.add(cols[9])
+    return inodes
+
+
+def test_no_listening_socket_while_running(small_packing, tmp_path):
+    spec = small_spec(steps=200000, checkpoint_every=0, snapshot_every=0, vtk_every=0)
+    proc = run_scene(spec, small_packing, tmp_path / "net", wait=False)
+    try:
+        log = tmp_path / "net" / "work" / "timeseries.csv"
+        t0 = time.time()
+        while not log.exists() or log.stat().st_size < 2000:  # the run is stepping
+            assert proc.poll() is None and time.time() - t0 < 60
+            time.sleep(0.05)
+        socks = set()
+        for fd in Path(f"/proc/{proc.pid}/fd").iterdir():
+            try:
+                target = os.readlink(fd)
+            except OSError:
+                continue
+            if target.startswith("socket:["):
+                socks.add(target[8:-1])
+        assert not socks & _listening_inodes(), "the runner opened a listening socket"
+        assert proc.poll() is None
+    finally:
+        proc.kill()
+        proc.wait()

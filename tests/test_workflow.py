@@ -1,0 +1,60 @@
+"""End-to-end: the smoke workflow, lint, ruff, and the SLURM profile's dry run."""
+
+from __future__ import annotations
+
+import subprocess
+
+import pandas as pd
+import pytest
+from conftest import PY, ROOT, run_env
+
+pytestmark = pytest.mark.slow
+
+
+def snakemake(*args, cwd=None, timeout=900):
+    return subprocess.run([PY, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), *args],
+                          capture_output=True, text=True, timeout=timeout, cwd=cwd, env=run_env())
+
+
+def test_smoke_workflow_produces_the_figure(tmp_path):
+    r = snakemake("--cores", "2", "--config", "preset=smoke", "--directory", str(tmp_path))
+    assert r.returncode == 0, r.stderr[-3000:]
+    fig = tmp_path / "results/figures/fig_calib_compression.png"
+    assert fig.exists() and fig.stat().st_size > 10_000
+    summ = pd.read_csv(tmp_path / "results/tables/bonded_compression/c0.01_summary.csv")
+    assert summ["peak_stress"].iloc[0] > 0 and summ["young_modulus"].iloc[0] > 0
+    for v in ("c0.01", "c0.02"):
+        assert (tmp_path / f"results/runs/bonded_compression/{v}/meta.json").exists()
+    # a second invocation finds everything up to date: nothing recomputed
+    r2 = snakemake("--cores", "2", "--config", "preset=smoke", "--directory", str(tmp_path))
+    assert r2.returncode == 0 and "Nothing to be done" in (r2.stdout + r2.stderr)
+
+
+def test_per_figure_target_builds_only_what_it_needs(tmp_path):
+    r = snakemake("-n", "--config", "preset=smoke", "--directory", str(tmp_path),
+                  "results/figures/fig_calib_compression.png")
+    assert r.returncode == 0, r.stderr[-2000:]
+    out = r.stdout + r.stderr
+    assert "figure_stress_strain" in out and "simulate" in out
+
+
+def test_snakemake_lint_has_only_accepted_findings():
+    r = snakemake("--lint", cwd=ROOT, timeout=120)
+    findings = [ln.strip() for ln in (r.stdout + r.stderr).splitlines()
+                if ln.strip().startswith("* ")]
+    # dependencies come from apt + the pinned venv, not conda/containers: that advice is accepted
+    other = [f for f in findings if "conda environment or container" not in f]
+    assert other == [], other
+
+
+def test_ruff_clean():
+    r = subprocess.run([str(ROOT / ".venv/bin/ruff"), "check", str(ROOT)], capture_output=True,
+                       text=True, timeout=120)
+    assert r.returncode == 0, r.stdout[-3000:]
+
+
+def test_slurm_profile_resolves_default_workflow(tmp_path):
+    r = snakemake("-n", "--profile", str(ROOT / "profiles/slurm"), "--directory", str(tmp_path))
+    assert r.returncode == 0, r.stderr[-3000:]
+    out = r.stdout + r.stderr
+    assert "simulate" in out and "figure_stress_strain" in out and "all" in out
