@@ -6,9 +6,10 @@ two force evaluations per step. Boundary and virtual particles move kinematicall
 own velocity (``x += v dt``) and keep it; an SPH-DEM coupling overwrites their x and v between
 steps (``set_nonfluid_motion``) and reads back the SPH force on them (``nonfluid_forces``).
 
-Python only orchestrates: every per-particle and per-pair loop is a numba function, and the step
-loop allocates no arrays (the neighbour list is enlarged only if a particle gains more
-neighbours than ever before).
+Python only orchestrates: the step loop itself runs in numba (``stepper.run_steps``), every
+per-particle and per-pair loop is a numba function, and nothing is allocated inside the loop
+(the neighbour rows are enlarged, between steps, only if a particle gains more neighbours than
+ever before).
 """
 
 from __future__ import annotations
@@ -16,16 +17,16 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numba as nb
 import numpy as np
 
 from . import equations as eq
 from . import guards as gd
 from . import kernels
+from . import stepper as sp
 from .config import SPHConfig
 from .neighbours import CellGrid, NeighbourList
 from .state import FLUID, ParticleState
-from .timestep import choose_dt, estimate_dt, step_extremes
+from .timestep import CRITERIA, estimate_dt
 
 
 @dataclass(frozen=True)
@@ -37,42 +38,6 @@ class RunPlan:
     n_steps: int
 
 
-@nb.njit(parallel=True, cache=True)
-def _save(x, v, rho, x0, v0, rho0):
-    n, dim = x.shape
-    for i in nb.prange(n):
-        for d in range(dim):
-            x0[i, d] = x[i, d]
-            v0[i, d] = v[i, d]
-        rho0[i] = rho[i]
-
-
-@nb.njit(parallel=True, cache=True)
-def _advance(kind, x, v, rho, x0, v0, rho0, xdot, acc, drho, dt, nonfluid_density):
-    """y = y0 + dt * f for fluid; kinematic x += v dt for the others (velocity kept)."""
-    n, dim = x.shape
-    for i in nb.prange(n):
-        for d in range(dim):
-            x[i, d] = x0[i, d] + dt * xdot[i, d]
-        if kind[i] == FLUID:
-            for d in range(dim):
-                v[i, d] = v0[i, d] + dt * acc[i, d]
-            rho[i] = rho0[i] + dt * drho[i]
-        elif nonfluid_density:
-            rho[i] = rho0[i] + dt * drho[i]
-
-
-@nb.njit(parallel=True, cache=True)
-def _wrap_periodic(x, lo, box, periodic):
-    n, dim = x.shape
-    for i in nb.prange(n):
-        for d in range(dim):
-            if periodic[d]:
-                s = x[i, d] - lo[d]
-                if s < 0.0 or s >= box[d]:
-                    x[i, d] = lo[d] + s - box[d] * math.floor(s / box[d])
-
-
 class Solver:
     """Weakly compressible SPH solver for one ParticleState (arrays are updated in place).
 
@@ -80,9 +45,10 @@ class Solver:
         state: the particles (fluid, boundary and virtual); its arrays are used directly.
         config: the SPHConfig.
 
-    Main methods: ``evaluate()`` (rates for the current state), ``step()`` (one
-    predictor-corrector step with automatic dt), ``run(t_end)``, ``plan(t_end)``,
-    ``set_nonfluid_motion(idx, x, v)`` and ``nonfluid_forces(idx)`` for couplings.
+    Main methods: ``run(t_end)``, ``step()``, ``plan(t_end)``, ``evaluate()`` (rates of the
+    current state), and for couplings ``set_nonfluid_motion(idx, x, v)`` and
+    ``nonfluid_forces(idx)``. Attributes after a step: ``time`` [s], ``step_count``,
+    ``last_dt`` [s], ``last_criterion`` (which limit set dt).
     """
 
     def __init__(self, state: ParticleState, config: SPHConfig):
@@ -109,11 +75,11 @@ class Solver:
         self.body = np.zeros(3)
         if cfg.body_force:
             self.body[:dim] = cfg.body_force
-        self.bounded = ~np.asarray(dom.periodic, dtype=bool)
         self.lo = np.asarray(dom.lo, dtype=float)
         self.hi = np.asarray(dom.hi, dtype=float)
         self.box = self.hi - self.lo
         self.periodic_i8 = np.asarray(dom.periodic, dtype=np.int8)
+        self.bounded_i8 = (1 - self.periodic_i8).astype(np.int8)
         # work arrays, allocated once
         self.acc = np.zeros((n, dim))
         self.xdot = np.zeros((n, dim))
@@ -128,42 +94,73 @@ class Solver:
         self.volume = state.m / np.where(state.kind == FLUID, state.rho, cfg.rho0)
         #: acceleration of boundary/virtual particles [m/s^2] used by the pressure extrapolation
         self.wall_acc = np.zeros((n, dim))
+        self.counters = np.zeros(4, dtype=np.int64)
         self.time = 0.0
         self.step_count = 0
         self.last_dt = math.nan
         self.last_criterion = ""
-        self.pair_evaluations = 0  # ordered neighbour pairs processed in force evaluations
-        self._extrapolate = cfg.boundary_pressure == "extrapolated"
-        self._noslip = cfg.boundary_velocity == "noslip"
-        self._summation = cfg.density == "summation"
-        _wrap_periodic(state.x, self.lo, self.box, self.periodic_i8)
+        tc, g = cfg.timestep, cfg.guards
+        self.params = sp.Params(
+            kid=self.kid, h=float(cfg.h), sigma_d=float(kernels.sigma(self.kid, dim)),
+            w0=float(self.w0), support=float(self.support), skin=float(skin),
+            rho0=float(cfg.rho0), b=float(self.b), gamma=float(cfg.gamma), c0=float(cfg.c0),
+            p_back=float(cfg.background_pressure), summation=cfg.density == "summation",
+            extrapolate=cfg.boundary_pressure == "extrapolated",
+            noslip=cfg.boundary_velocity == "noslip", visc_id=self.visc_id,
+            av_alpha=float(cfg.av_alpha), av_beta=float(cfg.av_beta),
+            xsph_eps=float(cfg.xsph_eps), lj_d=float(cfg.lj_d), lj_r0=float(cfg.lj_r0),
+            cfl=float(tc.cfl), viscous=float(tc.viscous), force=float(tc.force),
+            factor=float(tc.factor), dt_max=float(tc.dt_max),
+            band=float(g.density_band), p_neg=float(g.negative_pressure_tol * cfg.rho0 * cfg.c0**2),
+            max_neg_frac=float(g.max_negative_fraction), margin=float(g.domain_margin * cfg.h),
+        )
+        self._pack()
+        sp._wrap_periodic(state.x, self.lo, self.box, self.periodic_i8)
+
+    def _pack(self) -> None:
+        """(Re)build the array bundle handed to numba (after the neighbour rows grew)."""
+        s, nl, g = self.state, self.nlist, self.grid
+        self.arrays = sp.Arrays(
+            x=s.x, v=s.v, rho=s.rho, m=s.m, mu=s.mu, kind=s.kind, p=s.p,
+            acc=self.acc, xdot=self.xdot, drho=self.drho, vvisc=self.vvisc, c=self.c,
+            tau=self.tau, x0=self.x0, v0=self.v0, rho0=self.rho0, wall_acc=self.wall_acc,
+            volume=self.volume, body=self.body, lo=self.lo, hi=self.hi, box=self.box,
+            periodic=self.periodic_i8, bounded=self.bounded_i8, grid_lo=g.lo,
+            inv_cell=g.inv_cell, ncell=g.ncell, cell_of=nl.cell_of, cell_start=nl.cell_start,
+            order=nl.order, cand=nl.cand, ncand=nl.ncand, x_ref=nl.x_ref, nbr=nl.nbr,
+            ndx=nl.ndx, nw=nl.nw, nf=nl.nf, nn=nl.nn, counters=self.counters,
+        )
+
+    def _grow(self, status: int) -> None:
+        largest = int(self.counters[sp.LARGEST])
+        width = int(largest * 1.25) + 4  # headroom so compression does not regrow soon
+        if status == sp.GROW_CANDIDATES:
+            self.nlist.cand = np.zeros((self.state.n, width), dtype=np.int32)
+        else:
+            self.nlist._allocate(width)
+        self._pack()
+
+    @property
+    def pair_evaluations(self) -> int:
+        """Ordered neighbour pairs processed by all force evaluations so far."""
+        return int(self.counters[sp.N_PAIRS])
+
+    @property
+    def neighbour_builds(self) -> int:
+        """Number of cell-scan (Verlet candidate) rebuilds so far."""
+        return int(self.counters[sp.N_BUILDS])
 
     # ------------------------------------------------------------------ evaluation
     def evaluate(self) -> None:
         """Rates for the current state: fills ``acc`` [m/s^2], ``drho`` [kg/m^3/s], ``xdot``
-        [m/s], and the state's ``p`` [Pa] (and rho of non-fluid particles when extrapolated)."""
-        s, cfg = self.state, self.cfg
-        nl = self.nlist
-        nl.update(s.x)
-        if self._summation:
-            eq.summation_density(s.kind, s.m, nl.nbr, nl.nw, nl.nn, self.w0, s.rho)
-        eq.tait_eos(s.kind, s.rho, cfg.rho0, self.b, cfg.gamma, cfg.c0, cfg.background_pressure,
-                    self._extrapolate, s.p, self.c)
-        eq.boundary_fields(
-            s.kind, s.v, self.wall_acc, s.rho, s.p, self.c, s.m, self.volume, nl.nbr, nl.ndx,
-            nl.nw, nl.nn, self.body, self._extrapolate, self._noslip, cfg.rho0, self.b,
-            cfg.gamma, cfg.c0, cfg.background_pressure, self.vvisc,
-        )
-        if self.visc_id == eq.VISC_STRAIN_RATE:
-            eq.viscous_stress_over_rho2(s.kind, self.vvisc, s.rho, s.m, s.mu, nl.nbr, nl.ndx,
-                                        nl.nf, nl.nn, self.tau)
-        eq.rates(
-            s.kind, s.v, self.vvisc, s.rho, s.p, self.c, s.m, s.mu, self.tau, nl.nbr, nl.ndx,
-            nl.nf, nl.nw, nl.nn, self.visc_id, cfg.av_alpha, cfg.av_beta, cfg.h, cfg.xsph_eps,
-            cfg.lj_d, cfg.lj_r0, self.body, not self._summation, not self._extrapolate,
-            self.acc, self.drho, self.xdot,
-        )
-        self.pair_evaluations += nl.n_pairs()
+        [m/s] and the state's ``p`` [Pa] (and rho, m of non-fluid particles when their pressure
+        is extrapolated). This is the "accelerations of all particles from arrays" entry point
+        for a coupling; ``forces()`` / ``nonfluid_forces()`` turn it into forces."""
+        while True:
+            status = sp.evaluate(self.arrays, self.params)
+            if status == sp.OK:
+                return
+            self._grow(status)
 
     def forces(self) -> np.ndarray:
         """m_i a_i of every particle from the last evaluation [N, or N/m in 2D]; for non-fluid
@@ -190,55 +187,51 @@ class Solver:
         self.state.v[idx] = v
         if acc is not None:
             self.wall_acc[idx] = acc
-        _wrap_periodic(self.state.x, self.lo, self.box, self.periodic_i8)
+        sp._wrap_periodic(self.state.x, self.lo, self.box, self.periodic_i8)
 
     # ------------------------------------------------------------------ time stepping
     def current_dt(self) -> tuple[float, str]:
         """Step [s] and limiting criterion for the current rates (call after evaluate())."""
-        s = self.state
-        cmax, vmax, numax, amax = step_extremes(s.kind, s.v, self.c, s.rho, s.mu, self.acc)
-        return choose_dt(self.cfg.h, cmax, vmax, numax, amax, self.cfg.timestep)
+        s, p = self.state, self.params
+        cmax, vmax, numax, amax = sp.step_extremes(s.kind, s.v, self.c, s.rho, s.mu, self.acc)
+        dt, code = sp.choose_dt(p.h, cmax, vmax, numax, amax, p.cfl, p.viscous, p.force,
+                                p.factor, p.dt_max)
+        return dt, CRITERIA[code]
+
+    def _advance(self, t_end: float, max_steps: int) -> int:
+        """Run the numba step loop; handles array growth and guards. Returns steps taken."""
+        taken = 0
+        while True:
+            status, steps, t, dt, crit, i, value = sp.run_steps(
+                self.arrays, self.params, self.time, t_end, max_steps - taken
+            )
+            taken += steps
+            self.step_count += steps
+            self.time = t
+            if steps:
+                self.last_dt, self.last_criterion = dt, CRITERIA[crit]
+            if status == sp.OK:
+                return taken
+            if status in (sp.GROW_CANDIDATES, sp.GROW_NEIGHBOURS):
+                self._grow(status)
+                continue
+            self._raise_guard(status - sp.GUARD, int(i), float(value))
 
     def step(self, dt_cap: float = math.inf) -> float:
-        """One predictor-corrector step (eqs. 6-2, 6-3); returns dt [s] (<= dt_cap)."""
-        s = self.state
-        self.evaluate()
-        dt, crit = self.current_dt()
-        if dt_cap < dt:
-            dt = dt_cap
-        self.last_dt, self.last_criterion = dt, crit
-        nonfluid_density = not self._extrapolate
-        _save(s.x, s.v, s.rho, self.x0, self.v0, self.rho0)
-        _advance(s.kind, s.x, s.v, s.rho, self.x0, self.v0, self.rho0, self.xdot, self.acc,
-                 self.drho, 0.5 * dt, nonfluid_density)
-        _wrap_periodic(s.x, self.lo, self.box, self.periodic_i8)
-        self.evaluate()
-        _advance(s.kind, s.x, s.v, s.rho, self.x0, self.v0, self.rho0, self.xdot, self.acc,
-                 self.drho, dt, nonfluid_density)
-        _wrap_periodic(s.x, self.lo, self.box, self.periodic_i8)
-        self.time += dt
-        self.step_count += 1
-        self._check_guards()
-        return dt
+        """One predictor-corrector step (eqs. 6-2, 6-3) with automatic dt (<= dt_cap [s]).
+        Returns dt [s]."""
+        t0 = self.time
+        self._advance(t0 + dt_cap if math.isfinite(dt_cap) else math.inf, 1)
+        return self.time - t0
 
-    def _check_guards(self) -> None:
-        s, cfg, g = self.state, self.cfg, self.cfg.guards
-        # end-of-step fluid pressures for the tensile check (and for output)
-        eq.tait_eos(s.kind, s.rho, cfg.rho0, self.b, cfg.gamma, cfg.c0, cfg.background_pressure,
-                    True, s.p, self.c)
-        p_neg = g.negative_pressure_tol * cfg.rho0 * cfg.c0**2
-        code, i, value = gd.check_state(
-            s.kind, s.x, s.v, s.rho, self.lo, self.hi, self.bounded, g.domain_margin * cfg.h,
-            cfg.rho0, g.density_band, s.p, p_neg, g.max_negative_fraction,
-        )
-        if code == gd.OK:
-            return
+    def _raise_guard(self, code: int, i: int, value: float) -> None:
+        s, g = self.state, self.cfg.guards
         cause = gd.CAUSES[code]
         snapshot = s.copy()
         path = gd.dump_state(snapshot, g.dump_dir, self.step_count, time=self.time, cause=cause,
                              particle=i)
-        raise gd.SPHGuardError(cause, self.step_count, self.time, int(i), int(s.pid[i]),
-                               float(value), snapshot, path)
+        raise gd.SPHGuardError(cause, self.step_count, self.time, i, int(s.pid[i]), value,
+                               snapshot, path)
 
     def plan(self, t_end: float, flow_speed: float = 0.0) -> RunPlan:
         """Estimate dt [s], its limiting criterion and the number of steps to reach t_end [s]
@@ -253,13 +246,14 @@ class Solver:
         return RunPlan(dt, crit, int(math.ceil(remaining / dt)) if remaining > 0 else 0)
 
     def run(self, t_end: float, max_steps: int | None = None, flow_speed: float = 0.0,
-            callback=None) -> int:
+            callback=None, chunk: int = 100_000) -> int:
         """Advance to time t_end [s]; returns the number of steps taken.
 
         If ``max_steps`` is given, the run is refused up front (SPHRefusedError, with the
         estimated step count and the limiting criterion) when the a-priori estimate exceeds it,
         and stopped the same way if the controller needs more than ``2 * max_steps``.
-        ``callback(solver)`` is called after every step (e.g. a coupling or output).
+        ``callback(solver)``, if given, is called after every step (e.g. a coupling); without
+        it the numba loop runs ``chunk`` steps per call.
         """
         if max_steps is not None:
             plan = self.plan(t_end, flow_speed)
@@ -269,18 +263,20 @@ class Solver:
                     f"refused: {plan.n_steps} steps of dt = {plan.dt:.3g} s ({plan.criterion} "
                     f"limit) needed to reach t = {t_end:g} s, budget {max_steps}",
                 )
+        budget = 2 * max_steps if max_steps is not None else None
+        per_call = 1 if callback is not None else chunk
         taken = 0
         eps = 1e-12 * max(abs(t_end), 1.0)
         while self.time < t_end - eps:
-            self.step(dt_cap=t_end - self.time)
-            taken += 1
-            if callback is not None:
-                callback(self)
-            if max_steps is not None and taken > 2 * max_steps:
+            if budget is not None and taken >= budget:
                 raise gd.SPHRefusedError(
                     taken, self.last_dt, self.last_criterion,
                     f"stopped: step budget {max_steps} exceeded at t = {self.time:.4g} s",
                 )
+            n = per_call if budget is None else min(per_call, budget - taken)
+            taken += self._advance(t_end, n)
+            if callback is not None:
+                callback(self)
         return taken
 
     def nbytes(self) -> int:

@@ -151,6 +151,32 @@ def shape_derivative_over_q(kid: int, dim: int, q: float) -> float:
     return shape_derivative(kid, dim, q) / q
 
 
+@nb.njit(cache=True, inline="always")
+def shape_and_derivative_over_q(kid: int, dim: int, q: float):
+    """(w(q), (1/q) dw/dq) together, sharing the powers (the neighbour refresh needs both)."""
+    if kid == QUINTIC:
+        if q >= 3.0:
+            return 0.0, 0.0
+        a = 3.0 - q
+        a4 = a * a * a * a
+        w = a4 * a
+        d = a4
+        if q < 2.0:
+            b = 2.0 - q
+            b4 = b * b * b * b
+            w -= 6.0 * b4 * b
+            d -= 6.0 * b4
+            if q < 1.0:
+                c = 1.0 - q
+                c4 = c * c * c * c
+                w += 15.0 * c4 * c
+                d += 15.0 * c4
+        if q < 1e-12:
+            return w, -120.0
+        return w, -5.0 * d / q
+    return shape(kid, dim, q), shape_derivative_over_q(kid, dim, q)
+
+
 def w(kernel: str | int, r, h: float, dim: int = 2):
     """Kernel value W(r, h) [m^-dim] for distances r [m] (scalar or array), smoothing length h."""
     kid = kernel_id(kernel)

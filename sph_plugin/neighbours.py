@@ -193,28 +193,39 @@ def refresh_neighbours(x, cand, ncand, periodic, box, kid, h, sigma_d, nbr, ndx,
     inv_h = 1.0 / h
     wscale = sigma_d / h**dim
     fscale = sigma_d / h ** (dim + 2)
-    ib0 = 1.0 / box[0]
-    ib1 = 1.0 / box[1] if dim > 1 else 0.0
-    ib2 = 1.0 / box[2] if dim > 2 else 0.0
+    # positions are wrapped into the box, so |x_i - x_j| < L and one conditional shift gives
+    # the minimum image (cheaper than rint)
+    hb0 = 0.5 * box[0]
+    hb1 = 0.5 * box[1] if dim > 1 else 0.0
+    hb2 = 0.5 * box[2] if dim > 2 else 0.0
     for i in nb.prange(n):
         cnt = 0
         for k in range(ncand[i]):
             j = cand[i, k]
             d0 = x[i, 0] - x[j, 0]
             if periodic[0]:
-                d0 -= box[0] * np.rint(d0 * ib0)
+                if d0 > hb0:
+                    d0 -= box[0]
+                elif d0 < -hb0:
+                    d0 += box[0]
             r2 = d0 * d0
             d1 = 0.0
             d2 = 0.0
             if dim > 1:
                 d1 = x[i, 1] - x[j, 1]
                 if periodic[1]:
-                    d1 -= box[1] * np.rint(d1 * ib1)
+                    if d1 > hb1:
+                        d1 -= box[1]
+                    elif d1 < -hb1:
+                        d1 += box[1]
                 r2 += d1 * d1
             if dim > 2:
                 d2 = x[i, 2] - x[j, 2]
                 if periodic[2]:
-                    d2 -= box[2] * np.rint(d2 * ib2)
+                    if d2 > hb2:
+                        d2 -= box[2]
+                    elif d2 < -hb2:
+                        d2 += box[2]
                 r2 += d2 * d2
             if r2 >= s2:
                 continue
@@ -225,9 +236,9 @@ def refresh_neighbours(x, cand, ncand, periodic, box, kid, h, sigma_d, nbr, ndx,
                     ndx[i, cnt, 1] = d1
                 if dim > 2:
                     ndx[i, cnt, 2] = d2
-                q = math.sqrt(r2) * inv_h
-                nw[i, cnt] = wscale * kernels.shape(kid, dim, q)
-                nf[i, cnt] = fscale * kernels.shape_derivative_over_q(kid, dim, q)
+                wq, fq = kernels.shape_and_derivative_over_q(kid, dim, math.sqrt(r2) * inv_h)
+                nw[i, cnt] = wscale * wq
+                nf[i, cnt] = fscale * fq
             cnt += 1
         nn[i] = cnt
     largest = 0

@@ -17,11 +17,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numba as nb
 import numpy as np
 
-from .state import FLUID
-
+#: criterion names, indexed by the codes of ``stepper.choose_dt``
 CRITERIA = ("cfl", "viscous", "force", "dt_max")
 
 
@@ -34,35 +32,6 @@ class TimestepControl:
     force: float = 0.25
     factor: float = 1.0
     dt_max: float = math.inf
-
-
-@nb.njit(cache=True)
-def step_extremes(kind, v, c, rho, mu, acc):
-    """(c_max [m/s], |v|_max over all particles [m/s], nu_max [m^2/s], |a|_max of fluid [m/s^2])."""
-    n, dim = v.shape
-    cmax = 0.0
-    vmax2 = 0.0
-    numax = 0.0
-    amax2 = 0.0
-    for i in range(n):
-        v2 = 0.0
-        for d in range(dim):
-            v2 += v[i, d] * v[i, d]
-        if v2 > vmax2:
-            vmax2 = v2
-        if kind[i] != FLUID:
-            continue
-        if c[i] > cmax:
-            cmax = c[i]
-        nu = mu[i] / rho[i]
-        if nu > numax:
-            numax = nu
-        a2 = 0.0
-        for d in range(dim):
-            a2 += acc[i, d] * acc[i, d]
-        if a2 > amax2:
-            amax2 = a2
-    return cmax, math.sqrt(vmax2), numax, math.sqrt(amax2)
 
 
 def limits(h: float, c_max: float, v_max: float, nu_max: float, a_max: float,

@@ -1,0 +1,254 @@
+"""The time-step loop in numba: neighbour update, force evaluation, dt choice, integration, guards.
+
+``run_steps`` advances many steps in one call so Python is entered only once per output chunk
+(the per-call cost of handing ~40 arrays to numba is then paid once, not twice per step, and no
+memory is allocated inside the loop). The arrays and scalars travel as two namedtuples,
+``Arrays`` and ``Params``, built by :class:`sph_plugin.integrator.Solver`.
+
+Status codes returned: ``OK``; ``GROW_CANDIDATES`` / ``GROW_NEIGHBOURS`` (a neighbour row is
+too short: the state has been restored to the start of the step, the caller enlarges the arrays
+and calls again); ``GUARD + cause`` (a guard fired at the end of a step; the state is that of the
+failed step).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import namedtuple
+
+import numba as nb
+
+from . import equations as eq
+from . import guards as gd
+from . import neighbours as nbs
+from .state import FLUID
+
+OK = 0
+GROW_CANDIDATES = 1
+GROW_NEIGHBOURS = 2
+GUARD = 10
+
+#: criterion codes of ``choose_dt`` (same order as ``timestep.CRITERIA``)
+CFL, VISCOUS, FORCE, DT_MAX = 0, 1, 2, 3
+
+Params = namedtuple(
+    "Params",
+    [
+        "kid", "h", "sigma_d", "w0", "support", "skin",
+        "rho0", "b", "gamma", "c0", "p_back",
+        "summation", "extrapolate", "noslip", "visc_id", "av_alpha", "av_beta", "xsph_eps",
+        "lj_d", "lj_r0",
+        "cfl", "viscous", "force", "factor", "dt_max",
+        "band", "p_neg", "max_neg_frac", "margin",
+    ],
+)
+
+Arrays = namedtuple(
+    "Arrays",
+    [
+        "x", "v", "rho", "m", "mu", "kind", "p",
+        "acc", "xdot", "drho", "vvisc", "c", "tau", "x0", "v0", "rho0", "wall_acc", "volume",
+        "body", "lo", "hi", "box", "periodic", "bounded",
+        "grid_lo", "inv_cell", "ncell", "cell_of", "cell_start", "order", "cand", "ncand",
+        "x_ref", "nbr", "ndx", "nw", "nf", "nn",
+        "counters",
+    ],
+)
+
+# counters[...] indices
+N_BUILDS, N_UPDATES, N_PAIRS, LARGEST = 0, 1, 2, 3
+
+
+@nb.njit(cache=True)
+def update_neighbours(a, p):
+    """Verlet candidates (rebuilt when a particle moved > skin/2) and kernel-support rows."""
+    a.counters[N_UPDATES] += 1
+    rebuild = a.counters[N_BUILDS] == 0 or p.skin <= 0.0
+    if not rebuild:
+        rebuild = 2.0 * nbs.max_displacement(a.x, a.x_ref, a.periodic, a.box) > p.skin
+    if rebuild:
+        nbs.bin_particles(a.x, a.grid_lo, a.inv_cell, a.ncell, a.periodic, a.cell_of,
+                          a.cell_start, a.order)
+        largest = nbs.build_candidates(a.x, a.cell_of, a.cell_start, a.order, a.ncell,
+                                       a.periodic, a.box, p.support + p.skin, a.cand, a.ncand)
+        if largest > a.cand.shape[1]:
+            a.counters[LARGEST] = largest
+            a.counters[N_BUILDS] = 0  # force a rebuild after growing
+            return GROW_CANDIDATES
+        n, dim = a.x.shape
+        for i in range(n):
+            for d in range(dim):
+                a.x_ref[i, d] = a.x[i, d]
+        a.counters[N_BUILDS] += 1
+    largest = nbs.refresh_neighbours(a.x, a.cand, a.ncand, a.periodic, a.box, p.kid, p.h,
+                                     p.sigma_d, a.nbr, a.ndx, a.nw, a.nf, a.nn)
+    if largest > a.nbr.shape[1]:
+        a.counters[LARGEST] = largest
+        return GROW_NEIGHBOURS
+    a.counters[N_PAIRS] += nbs.count_pairs(a.nn)
+    return OK
+
+
+@nb.njit(cache=True)
+def evaluate(a, p):
+    """Rates of the current state into acc, drho, xdot (and p, c, vvisc, tau). Returns status."""
+    st = update_neighbours(a, p)
+    if st != OK:
+        return st
+    if p.summation:
+        eq.summation_density(a.kind, a.m, a.nbr, a.nw, a.nn, p.w0, a.rho)
+    eq.tait_eos(a.kind, a.rho, p.rho0, p.b, p.gamma, p.c0, p.p_back, p.extrapolate, a.p, a.c)
+    eq.boundary_fields(a.kind, a.v, a.wall_acc, a.rho, a.p, a.c, a.m, a.volume, a.nbr, a.ndx,
+                       a.nw, a.nn, a.body, p.extrapolate, p.noslip, p.rho0, p.b, p.gamma, p.c0,
+                       p.p_back, a.vvisc)
+    if p.visc_id == eq.VISC_STRAIN_RATE:
+        eq.viscous_stress_over_rho2(a.kind, a.vvisc, a.rho, a.m, a.mu, a.nbr, a.ndx, a.nf,
+                                    a.nn, a.tau)
+    eq.rates(a.kind, a.v, a.vvisc, a.rho, a.p, a.c, a.m, a.mu, a.tau, a.nbr, a.ndx, a.nf, a.nw,
+             a.nn, p.visc_id, p.av_alpha, p.av_beta, p.h, p.xsph_eps, p.lj_d, p.lj_r0, a.body,
+             not p.summation, not p.extrapolate, a.acc, a.drho, a.xdot)
+    return OK
+
+
+@nb.njit(cache=True)
+def step_extremes(kind, v, c, rho, mu, acc):
+    """(c_max [m/s], |v|_max over all particles [m/s], nu_max [m^2/s], |a|_max of fluid [m/s^2])."""
+    n, dim = v.shape
+    cmax = 0.0
+    vmax2 = 0.0
+    numax = 0.0
+    amax2 = 0.0
+    for i in range(n):
+        v2 = 0.0
+        for d in range(dim):
+            v2 += v[i, d] * v[i, d]
+        if v2 > vmax2:
+            vmax2 = v2
+        if kind[i] != FLUID:
+            continue
+        if c[i] > cmax:
+            cmax = c[i]
+        nu = mu[i] / rho[i]
+        if nu > numax:
+            numax = nu
+        a2 = 0.0
+        for d in range(dim):
+            a2 += acc[i, d] * acc[i, d]
+        if a2 > amax2:
+            amax2 = a2
+    return cmax, math.sqrt(vmax2), numax, math.sqrt(amax2)
+
+
+@nb.njit(cache=True)
+def choose_dt(h, cmax, vmax, numax, amax, cfl, viscous, force, factor, dt_max):
+    """Numba twin of ``timestep.choose_dt``: (dt [s], criterion code)."""
+    best = math.inf
+    crit = CFL
+    if cmax + vmax > 0.0:
+        best = cfl * h / (cmax + vmax)
+    if numax > 0.0:
+        d = viscous * h * h / numax
+        if d < best:
+            best = d
+            crit = VISCOUS
+    if amax > 0.0:
+        d = force * math.sqrt(h / amax)
+        if d < best:
+            best = d
+            crit = FORCE
+    best *= factor
+    if dt_max < best:
+        return dt_max, DT_MAX
+    return best, crit
+
+
+@nb.njit(cache=True)
+def _restore(a):
+    n, dim = a.x.shape
+    for i in range(n):
+        for d in range(dim):
+            a.x[i, d] = a.x0[i, d]
+            a.v[i, d] = a.v0[i, d]
+        a.rho[i] = a.rho0[i]
+
+
+@nb.njit(cache=True)
+def run_steps(a, p, t, t_end, max_steps):
+    """Advance from time t [s] towards t_end [s] by at most max_steps predictor-corrector steps.
+
+    Returns (status, steps taken, new time [s], last dt [s], criterion code, particle, value);
+    particle/value describe a fired guard (status >= GUARD).
+    """
+    eps = 1e-12 * max(abs(t_end), 1.0)
+    nonfluid_density = not p.extrapolate
+    dt = 0.0
+    crit = CFL
+    steps = 0
+    for _ in range(max_steps):
+        if t >= t_end - eps:
+            break
+        st = evaluate(a, p)
+        if st != OK:
+            return st, steps, t, dt, crit, -1, 0.0
+        cmax, vmax, numax, amax = step_extremes(a.kind, a.v, a.c, a.rho, a.mu, a.acc)
+        dt, crit = choose_dt(p.h, cmax, vmax, numax, amax, p.cfl, p.viscous, p.force,
+                             p.factor, p.dt_max)
+        if t_end - t < dt:
+            dt = t_end - t
+        _save(a.x, a.v, a.rho, a.x0, a.v0, a.rho0)
+        _advance(a.kind, a.x, a.v, a.rho, a.x0, a.v0, a.rho0, a.xdot, a.acc, a.drho, 0.5 * dt,
+                 nonfluid_density)
+        _wrap_periodic(a.x, a.lo, a.box, a.periodic)
+        st = evaluate(a, p)
+        if st != OK:
+            _restore(a)
+            return st, steps, t, dt, crit, -1, 0.0
+        _advance(a.kind, a.x, a.v, a.rho, a.x0, a.v0, a.rho0, a.xdot, a.acc, a.drho, dt,
+                 nonfluid_density)
+        _wrap_periodic(a.x, a.lo, a.box, a.periodic)
+        t += dt
+        steps += 1
+        # end-of-step fluid pressures, for the tensile guard and for output
+        eq.tait_eos(a.kind, a.rho, p.rho0, p.b, p.gamma, p.c0, p.p_back, True, a.p, a.c)
+        code, i, value = gd.check_state(a.kind, a.x, a.v, a.rho, a.lo, a.hi, a.bounded,
+                                        p.margin, p.rho0, p.band, a.p, p.p_neg,
+                                        p.max_neg_frac)
+        if code != gd.OK:
+            return GUARD + code, steps, t, dt, crit, i, value
+    return OK, steps, t, dt, crit, -1, 0.0
+
+
+@nb.njit(parallel=True, cache=True)
+def _save(x, v, rho, x0, v0, rho0):
+    n, dim = x.shape
+    for i in nb.prange(n):
+        for d in range(dim):
+            x0[i, d] = x[i, d]
+            v0[i, d] = v[i, d]
+        rho0[i] = rho[i]
+
+
+@nb.njit(parallel=True, cache=True)
+def _advance(kind, x, v, rho, x0, v0, rho0, xdot, acc, drho, dt, nonfluid_density):
+    """y = y0 + dt f for fluid (eqs. 6-2/6-3); kinematic x = x0 + dt v for the others."""
+    n, dim = x.shape
+    for i in nb.prange(n):
+        for d in range(dim):
+            x[i, d] = x0[i, d] + dt * xdot[i, d]
+        if kind[i] == FLUID:
+            for d in range(dim):
+                v[i, d] = v0[i, d] + dt * acc[i, d]
+            rho[i] = rho0[i] + dt * drho[i]
+        elif nonfluid_density:
+            rho[i] = rho0[i] + dt * drho[i]
+
+
+@nb.njit(parallel=True, cache=True)
+def _wrap_periodic(x, lo, box, periodic):
+    n, dim = x.shape
+    for i in nb.prange(n):
+        for d in range(dim):
+            if periodic[d]:
+                s = x[i, d] - lo[d]
+                if s < 0.0 or s >= box[d]:
+                    x[i, d] = lo[d] + s - box[d] * math.floor(s / box[d])
