@@ -39,6 +39,40 @@ REQUIRED = {
 }
 
 
+# families whose scenes need other keys than the bonded-compression ones above
+_RUN_GUARDS = {"run": REQUIRED["run"], "guards": REQUIRED["guards"]}
+REQUIRED_BY_FAMILY = {
+    "viscous_pure_shear": {
+        "packing": REQUIRED["packing"],
+        "material": ["young", "density", "stiffness", "viscosity"],
+        "loading": ["strain_rate", "t0", "t1", "confining_stress"],
+        **_RUN_GUARDS,
+    },
+}
+
+
+def required_keys(family: str) -> dict:
+    return REQUIRED_BY_FAMILY.get(family, REQUIRED)
+
+
+def scene_dt(spec: dict) -> float:
+    """Time step of the matrix scenes: dt_factor x r_min sqrt(density / stiffness) (the
+    P-wave step of the smallest disc), known before the run so steps can follow from strain."""
+    m = spec["material"]
+    k = m.get("stiffness", m["young"])
+    return spec["run"]["dt_factor"] * spec["packing"]["r_min"] * math.sqrt(m["density"] / k)
+
+
+def derive_steps(spec: dict) -> None:
+    """With ``loading.final_strain``: run.steps = (t0 + t1)/2 + final_strain / (rate dt), the
+    thesis's nt formula (the ramp costs half its length)."""
+    ld = spec["loading"]
+    if "final_strain" in ld:
+        dt = scene_dt(spec)
+        spec["run"]["steps"] = int(math.ceil(0.5 * (ld["t0"] + ld["t1"])
+                                             + ld["final_strain"] / (ld["strain_rate"] * dt)))
+
+
 class ConfigError(ValueError):
     """Bad configuration: the message names the key and the allowed range."""
 
@@ -114,10 +148,11 @@ def resolve(config: dict, scene: str, variant: str, preset: str | None = None) -
     spec = deep_merge(sc["base"], sc.get("presets", {}).get(preset, {}))
     spec = deep_merge(spec, sc["variants"][variant])
     where = f"scenes.{scene} (variant {variant}, preset {preset})"
-    for block, keys in REQUIRED.items():
+    for block, keys in required_keys(sc["family"]).items():
         for k in keys:
             if k not in spec.get(block, {}):
                 raise ConfigError(f"{where}: missing key {block}.{k}")
+    derive_steps(spec)
     p = spec["packing"]
     if p["r_min"] > p["r_max"]:
         raise ConfigError(

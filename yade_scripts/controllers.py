@@ -66,13 +66,14 @@ class ForceWall:
     ramp_steps: int = 0
     length_ids: tuple[int, int] | None = None
     length_axis: int = 0
+    length_offset: float = 0.0  # subtracted from the centre distance (e.g. 2 wall half widths)
 
     def requested_force(self, O, step: int) -> float:
         f = self.force
         if self.force_per_length and self.length_ids is not None:
             a, b = self.length_ids
             length = abs(O.bodies[a].state.pos[self.length_axis]
-                         - O.bodies[b].state.pos[self.length_axis])
+                         - O.bodies[b].state.pos[self.length_axis]) - self.length_offset
             f += self.force_per_length * length
         return f * ramp(step, 0, self.ramp_steps)
 
@@ -94,3 +95,95 @@ def make_wall(O, center, half_extents, material, dynamic: bool, axis: int, mass:
         b.state.inertia = (mass, mass, mass)
         b.state.blockedDOFs = "".join(c for i, c in enumerate("xyz") if i != axis) + "XYZ"
     return O.bodies.append(b)
+
+
+@dataclass
+class BoundRow:
+    """Boundary particles tied to a wall (ESyS ``NRotBondedWall`` / ``NRotSoftBondedWall``).
+
+    ``mode="bonded"``: the particles move with the wall (velocity = wall velocity + wall angular
+    velocity x lever arm; all translations blocked, so contacts cannot move them).
+    ``mode="soft"``: the particles move with the wall only along the wall's normal ``axis`` and
+    slide freely along it (that translation blocked and driven; the other one free).
+    Works with kinematic walls (a DisplacementWall or RotatingWall drives the wall). Call
+    :meth:`setup` once after the particles exist (it sets blockedDOFs); the controller must come
+    after the wall's own controller in the list.
+    """
+
+    name: str
+    wall_id: int
+    particle_ids: list
+    axis: int
+    mode: str = "bonded"
+
+    def setup(self, O) -> None:
+        if self.mode not in ("bonded", "soft"):
+            raise ValueError(f"BoundRow {self.name}: mode must be 'bonded' or 'soft'")
+        blocked = "xyzXYZ" if self.mode == "bonded" else "xyz"[self.axis] + "zXY"
+        for i in self.particle_ids:
+            O.bodies[int(i)].state.blockedDOFs = blocked
+
+    def apply(self, O, step: int) -> None:
+        w = O.bodies[self.wall_id].state
+        v, om, c = w.vel, w.angVel, w.pos
+        for i in self.particle_ids:
+            s = O.bodies[int(i)].state
+            if self.mode == "bonded":
+                rx, ry = s.pos[0] - c[0], s.pos[1] - c[1]
+                s.vel = (v[0] - om[2] * ry, v[1] + om[2] * rx, 0.0)
+            else:
+                vel = s.vel
+                vel[self.axis] = v[self.axis]
+                s.vel = vel
+
+    def reaction(self, O):
+        """Sum of the contact forces on the row (what the wall must exert to hold it)."""
+        fx = fy = 0.0
+        for i in self.particle_ids:
+            f = O.forces.f(int(i))
+            fx += f[0]
+            fy += f[1]
+        return fx, fy
+
+
+@dataclass
+class RotatingWall:
+    """Side wall turning about its mid-point so that it stays parallel to the sheared sample
+    (simple shear): the angle from vertical is atan(shift / height) with ``shift`` the current
+    relative x displacement of the top and bottom walls (``2 s`` when each moves by ``s``: the
+    thesis's atan(2 shift / height)). Kinematic: its angular velocity is set so that the angle
+    after the step equals the target implied by the shear walls' positions after the step.
+    Must come after the shear walls' controllers (it reads their velocities)."""
+
+    name: str
+    body_id: int
+    top_id: int
+    bottom_id: int
+    height: float
+    x_rel0: float  # top x minus bottom x at zero shear (saved in the scene info)
+
+    def target_angle(self, O, dt_ahead: float = 0.0) -> float:
+        """Tilt from vertical (clockwise positive) implied by the shear walls' positions
+        ``dt_ahead`` later."""
+        import math
+
+        t, b = O.bodies[self.top_id].state, O.bodies[self.bottom_id].state
+        rel = (t.pos[0] + t.vel[0] * dt_ahead) - (b.pos[0] + b.vel[0] * dt_ahead)
+        return math.atan((rel - self.x_rel0) / self.height)
+
+    def current_angle(self, O) -> float:
+        """Current tilt, clockwise positive (rotation about z only: ori = (0, 0, s, c))."""
+        import math
+
+        q = O.bodies[self.body_id].state.ori
+        return -2.0 * math.atan2(q[2], q[3])
+
+    def apply(self, O, step: int) -> None:
+        target = self.target_angle(O, O.dt)
+        om = -(target - self.current_angle(O)) / O.dt  # clockwise = negative about +z
+        O.bodies[self.body_id].state.angVel = (0.0, 0.0, om)
+
+
+def wall_reaction(O, body_id: int, axis: int) -> float:
+    """Force the particles exert on a wall along ``axis`` (YADE's force on the body)."""
+    return float(O.forces.f(body_id)[axis])

@@ -8,6 +8,27 @@ elastic-frictional contact with the same tan(phi)). Chosen over JCFpm because th
 
 Discs: YADE makes spheres; 2D discs of unit thickness get mass pi r^2 rho and inertia m r^2 / 2
 (ESyS ``force2dComputations(True)``), set explicitly in :func:`set_disc_mass`.
+
+BrittleBeam constants (``bond_model: brittle_beam``): YADE scales bond stiffness and strength
+with the radii; ESyS's 2D ``BrittleBeamPrms`` does not. :func:`set_brittle_beam_bonds` overwrites
+every bond after creation with kn = kr = pi E, ks = ktw = pi G (G = E / 2(1 + nu)), tensile
+strength pi C / tan(phi), shear strength pi C. Difference that stays: YADE 2023.02a's
+CohesionMoment law breaks a bond only on tension or on Mohr-Coulomb shear (Fs > pi C + Fn tan
+phi); bending and twist moments are carried elastically but never break it (ESyS adds them to
+the utilisation). Contacts that form after bonding (or re-form after breaking) get YADE's radius
+scaled stiffness of the same material (frictional, mu = tan(phi) = 0.6).
+
+Quasi-viscous matrix (Abe & Urai 2012): no YADE 2023.02a law does it (ViscElMat's kn is per
+material, its tangential dashpot makes torque, and it has no pair law with CohFrictMat), so
+matrix-matrix pairs are computed by :class:`ViscousMatrixHook` in numba
+(:mod:`yade_scripts.viscous_kernel`): one bulk state read (``Subdomain.getStateValuesFromIds``)
+and one bulk ``O.forces.setPermF`` write per step, the path the SPH coupling uses. YADE never
+sees matrix-matrix pairs (collider ``avoidSelfInteractionMask``); it computes matrix-wall
+contacts (frictionless, repulsive). Matrix discs receive no torque.
+
+Rotational damping 0.01 (thesis): YADE's NewtonIntegrator damping is Cundall's non-viscous
+damping of forces and torques together, not this; :class:`RotationalDamping` scales angular
+velocities by exp(-gamma dt) with one bulk read/write (every ``every`` steps, exact in total).
 """
 
 from __future__ import annotations
@@ -32,6 +53,201 @@ def bonded_material(O, young: float, poisson: float, density: float, cohesion: f
             momentRotationLaw=True, fragile=True, alphaKr=1.0, alphaKtw=1.0, label=label,
         )
     )
+
+
+def set_brittle_beam_bonds(O, young: float, poisson: float, cohesion: float,
+                           tan_phi: float) -> int:
+    """Set ESyS 2D BrittleBeam constants on every unbroken cohesive interaction; returns the
+    number of bonds set. Call once after the bonding step."""
+    kn = math.pi * young
+    ks = math.pi * young / (2.0 * (1.0 + poisson))
+    fn_max = math.pi * cohesion / max(tan_phi, 1e-12)
+    fs_max = math.pi * cohesion
+    n = 0
+    for i in O.interactions:
+        ph = i.phys
+        if ph is None or not i.isReal or not hasattr(ph, "normalAdhesion"):
+            continue
+        if ph.cohesionBroken:
+            continue
+        ph.kn, ph.kr, ph.ks, ph.ktw = kn, kn, ks, ks
+        ph.normalAdhesion = fn_max
+        ph.shearAdhesion = fs_max
+        n += 1
+    return n
+
+
+def matrix_material(O, young: float, label: str = "matrix"):
+    """YADE material of quasi-viscous matrix discs: frictionless and non-cohesive, so that
+    YADE's contacts of matrix discs with walls (and bonded discs) are purely repulsive."""
+    from yade.wrapper import FrictMat
+
+    return O.materials.append(
+        FrictMat(young=young, poisson=0.3, density=1.0, frictionAngle=0.0, label=label)
+    )
+
+
+def matrix_engines(extra=()):
+    """Engine list of a matrix-only scene between Box walls: YADE computes only disc-wall
+    contacts (frictionless FrictPhys); matrix-matrix pairs are the hook's. Damping 0 (the hook's
+    permanent forces would be scaled by Cundall damping)."""
+    from yade.wrapper import (
+        Bo1_Box_Aabb,
+        Bo1_Sphere_Aabb,
+        ForceResetter,
+        Ig2_Box_Sphere_ScGeom,
+        Ig2_Sphere_Sphere_ScGeom,
+        InsertionSortCollider,
+        InteractionLoop,
+        Ip2_FrictMat_FrictMat_FrictPhys,
+        Law2_ScGeom_FrictPhys_CundallStrack,
+        NewtonIntegrator,
+    )
+
+    return [
+        ForceResetter(),
+        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()],
+                              avoidSelfInteractionMask=MATRIX_BIT),
+        InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Box_Sphere_ScGeom()],
+                        [Ip2_FrictMat_FrictMat_FrictPhys()],
+                        [Law2_ScGeom_FrictPhys_CundallStrack()]),
+        *extra,
+        NewtonIntegrator(damping=0.0, label="newton"),
+    ]
+
+
+# group masks: bit 0 interacts with everything, bit 1 marks matrix discs; the collider's
+# avoidSelfInteractionMask = MATRIX_BIT keeps YADE from making matrix-matrix interactions
+MATRIX_MASK = 0b11
+MATRIX_BIT = 0b10
+
+
+def critical_dt(O, ids=None) -> float:
+    """Critical time step estimate from YADE's current interactions: min over discs of
+    sqrt(m / sum of its contacts' kn) (a disc on its springs; for symplectic Euler the stability
+    limit is 2 / omega = 2 sqrt(m / k), so this keeps a factor-2 margin)."""
+    import numpy as np
+
+    ksum = {}
+    for i in O.interactions:
+        ph = i.phys
+        if ph is None or not i.isReal or not hasattr(ph, "kn"):
+            continue
+        for b in (i.id1, i.id2):
+            ksum[b] = ksum.get(b, 0.0) + ph.kn
+    ids = list(ksum) if ids is None else ids
+    dts = [math.sqrt(O.bodies[b].state.mass / ksum[b]) for b in ids
+           if ksum.get(b, 0) > 0 and O.bodies[b].state.mass > 0]
+    return float(np.min(dts)) if dts else float("inf")
+
+
+class _BulkState:
+    """Cached bulk access to the state of a list of bodies (../shared/docs/yade-exchange.md)."""
+
+    def __init__(self, O, ids):
+        import numpy as np
+
+        self.np = np
+        self.ids = [int(i) for i in ids]
+        self.m = len(self.ids)
+        self.rebind(O)
+
+    def rebind(self, O) -> None:
+        """(Re)validate the ids and make a new Subdomain (after O.load / O.reset)."""
+        from yade.wrapper import Subdomain
+
+        n_bodies = len(O.bodies)
+        for i in self.ids:  # getStateValuesFromIds aborts the process on an erased id
+            if i < 0 or i >= n_bodies or O.bodies[i] is None:
+                raise ValueError(f"body id {i} does not exist")
+        self.sub = Subdomain()
+
+    def read(self):
+        st = self.np.fromiter(self.sub.getStateValuesFromIds(self.ids), float, 13 * self.m)
+        return st.reshape(self.m, 13)
+
+    def write(self, st):
+        self.sub.setStateValuesFromIds(self.ids, st.ravel().tolist())
+
+
+class ViscousMatrixHook:
+    """Per-step force hook of the quasi-viscous matrix (called before every ``O.step()``).
+
+    Forces are computed from the state at the start of the step and applied in that step with
+    ``setPermF`` (same-step application, measured), so the update is YADE's own symplectic Euler.
+    Use NewtonIntegrator(damping=0): Cundall damping would scale these forces too.
+    """
+
+    def __init__(self, O, ids, k: float, alpha: float, cutoff: float = 1.0,
+                 double=None, dash_half: bool = False):
+        import numpy as np
+
+        from yade_scripts.viscous_kernel import matrix_forces
+
+        self.bulk = _BulkState(O, ids)
+        self.ids = self.bulk.ids
+        self.rad = np.array([O.bodies[i].shape.radius for i in self.ids])
+        self.k, self.alpha, self.cutoff = float(k), float(alpha), float(cutoff)
+        self.double = (np.zeros(len(self.ids), bool) if double is None
+                       else np.asarray(double, bool))
+        self.dash_half = bool(dash_half)
+        self.out = np.zeros((len(self.ids), 3))
+        self.kernel = matrix_forces
+        self.setPermF = O.forces.setPermF
+        self.n_pairs = 0
+        self.forces()  # compiles / loads the numba kernel now, so `seconds` is the step cost
+        self.seconds = 0.0
+        self.calls = 0
+
+    def rebind(self, O) -> None:
+        self.bulk.rebind(O)
+        self.setPermF = O.forces.setPermF
+
+    def forces(self):
+        """Matrix forces (M, 2) from the current state (no write)."""
+        import numpy as np
+
+        st = self.bulk.read()
+        pos = np.ascontiguousarray(st[:, 0:2])
+        vel = np.ascontiguousarray(st[:, 3:5])
+        f2 = np.empty((len(self.ids), 2))
+        self.n_pairs = self.kernel(pos, vel, self.rad, self.k, self.alpha, self.cutoff,
+                                   self.double, self.dash_half, f2)
+        return f2
+
+    def apply(self, O, step: int) -> None:
+        import time
+        from collections import deque
+
+        t = time.perf_counter()
+        self.out[:, 0:2] = self.forces()
+        deque(map(self.setPermF, self.ids, self.out.tolist()), 0)
+        self.seconds += time.perf_counter() - t
+        self.calls += 1
+
+
+class RotationalDamping:
+    """Angular velocities scaled by exp(-gamma dt every) every ``every`` steps (T = -gamma I w
+    integrated exactly); one bulk read and write of the discs' state."""
+
+    def __init__(self, O, ids, gamma: float, every: int = 10):
+        self.bulk = _BulkState(O, ids)
+        self.gamma, self.every = float(gamma), int(every)
+        self.seconds = 0.0
+
+    def rebind(self, O) -> None:
+        self.bulk.rebind(O)
+
+    def apply(self, O, step: int) -> None:
+        import time
+
+        if self.gamma <= 0 or step % self.every:
+            return
+        t = time.perf_counter()
+        st = self.bulk.read()
+        st[:, 6:9] *= math.exp(-self.gamma * O.dt * self.every)
+        self.bulk.write(st)
+        self.seconds += time.perf_counter() - t
 
 
 def wall_material(O, young: float, tan_phi: float = 0.0, label: str = "wall"):
@@ -91,8 +307,10 @@ def bonded_engines(detection_factor: float, damping: float, extra=()):
     ]
 
 
-def finish_bonding(O) -> None:
-    """After the first step: back to contact detection at touch, no new bonds."""
+def finish_bonding(O, bond_constants: dict | None = None) -> int:
+    """After the first step: back to contact detection at touch, no new bonds. With
+    ``bond_constants`` (young, poisson, cohesion, tan_phi) the bonds get ESyS BrittleBeam
+    constants (:func:`set_brittle_beam_bonds`). Returns the number of bonds so set."""
     for e in O.engines:
         name = type(e).__name__
         if name == "InsertionSortCollider":
@@ -103,3 +321,6 @@ def finish_bonding(O) -> None:
             for f in e.geomDispatcher.functors:
                 if type(f).__name__ == "Ig2_Sphere_Sphere_ScGeom6D":
                     f.interactionDetectionFactor = 1.0
+    if bond_constants:
+        return set_brittle_beam_bonds(O, **bond_constants)
+    return 0

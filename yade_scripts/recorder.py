@@ -130,7 +130,8 @@ class Recorder:
         row = {"step": step, "time": O.time}
         for name, (bid, axis, face) in self.walls.items():
             row[f"{name}_pos"] = O.bodies[bid].state.pos[axis] + face
-            row[f"{name}_force"] = O.forces.f(bid)[axis]
+            # contact force only: O.forces.f includes a force wall's own permanent force
+            row[f"{name}_force"] = O.forces.f(bid)[axis] - O.forces.permF(bid)[axis]
         row["kinetic_energy"] = utils.kineticEnergy()
         row["n_bonds"] = int(self.active.sum())
         row["n_broken"] = int(len(self.active) - self.active.sum())

@@ -117,7 +117,11 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
     from yade_scripts.recorder import Recorder
     from yade_scripts.scenes import FAMILIES
 
-    build, attach = FAMILIES[spec["family"]]
+    family = FAMILIES[spec["family"]]
+    build, attach = family[0], family[1]
+    # optional third element: per-step Python hooks (e.g. the viscous matrix forces), built after
+    # the scene exists or is loaded; families without it run no per-step Python beyond controllers
+    make_hooks = family[2] if len(family) > 2 else None
     r = spec["run"]
     target = int(r["steps"])
     work = out / "work"
@@ -151,6 +155,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                                                  iterPeriod=int(r["vtk_every"]))]
         resume_step = None
     ctrls = attach(spec, info)
+    hooks = make_hooks(spec, info, O) if make_hooks else []
     rec = Recorder(O, out, {k: tuple(v) for k, v in info["walls"].items()}, info["particle_ids"],
                    np.array(info["tags"]),
                    np.array(side["bonds"]).reshape(-1, 2) if side else None)
@@ -172,10 +177,12 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
             step = O.iter
             for c in ctrls:
                 c.apply(O, step)
+            for h in hooks:
+                h.apply(O, step)
             O.step()
             step = O.iter
             if step == 1:
-                materials.finish_bonding(O)
+                materials.finish_bonding(O, info.get("bond_constants"))
                 rec.init_bonds()
             if step % ev_every == 0:
                 rec.scan_bonds(step)
@@ -199,6 +206,8 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                 # resumed run drifted from an uninterrupted one by 1e-3 (bond breaks amplify
                 # round-off). With it, both follow the same arithmetic.
                 O.load(str(ckdir / f"{name}.yade.gz"))
+                for h in hooks:  # cached Subdomain / O.forces methods are stale after a load
+                    h.rebind(O)
             if time.time() - t_start > r["max_wall_s"]:
                 raise BudgetExceeded(f"wall time {time.time() - t_start:.0f} s > run.max_wall_s "
                                      f"{r['max_wall_s']} at step {step}")
@@ -222,6 +231,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
         "versions": {"yade": yade.version, "numba": numba.__version__,
                      "numpy": np.__version__, "python": sys.version.split()[0]},
         "threads": threads,
+        "hook_seconds": {type(h).__name__: getattr(h, "seconds", None) for h in hooks},
     }
 
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from workflow.specs import scene_dt
 from yade_scripts import controllers as ctl
 from yade_scripts import materials as mat
 
@@ -66,6 +67,71 @@ def attach_bonded_compression(spec, info) -> list:
     return [ctl.DisplacementWall("top", info["walls"]["top"][0], 1, v, ld["t0"], ld["t1"])]
 
 
+def _matrix_particles(O, packing, material, density):
+    ids = _particles(O, packing, material, density)
+    for i in ids:
+        O.bodies[i].groupMask = mat.MATRIX_MASK
+    return ids
+
+
+def build_viscous_pure_shear(spec, O, packing) -> dict:
+    """Quasi-viscous matrix in a box of four walls (thesis ch. 7 loading): left and right walls
+    displacement-controlled, moving apart (each at strain_rate * W0 / 2 after the t0..t1 ramp);
+    top and bottom walls force-controlled with confining_stress * current width, ramped in over
+    the first t0 steps."""
+    m, ld = spec["material"], spec["loading"]
+    w = spec["packing"]["width"]
+    h = spec["packing"]["height"]
+    wmat = mat.matrix_material(O, m["young"])
+    pids = _matrix_particles(O, packing, wmat, m["density"])
+    rmax = float(np.max(packing["radius"]))
+    t = rmax
+    wall_mass = ld.get("wall_mass", 10.0)
+    # walls touch the packing's bounding rectangle [0, w] x [0, h]; long enough for 2x strain
+    left = ctl.make_wall(O, (-t, 0.5 * h, 0), (t, h, 4 * rmax), wmat, dynamic=False, axis=0)
+    right = ctl.make_wall(O, (w + t, 0.5 * h, 0), (t, h, 4 * rmax), wmat, dynamic=False, axis=0)
+    bottom = ctl.make_wall(O, (0.5 * w, -t, 0), (1.5 * w, t, 4 * rmax), wmat, dynamic=True,
+                           axis=1, mass=wall_mass)
+    top = ctl.make_wall(O, (0.5 * w, h + t, 0), (1.5 * w, t, 4 * rmax), wmat, dynamic=True,
+                        axis=1, mass=wall_mass)
+    O.engines = mat.matrix_engines()
+    O.dt = scene_dt(spec)
+    return {
+        "walls": {"left": [left, 0, t], "right": [right, 0, -t], "bottom": [bottom, 1, t],
+                  "top": [top, 1, -t]},
+        "wall_half": t,
+        "particle_ids": pids,
+        "tags": [0] * len(pids),
+        "width0": w,
+        "height0": h,
+        "domain": [-2 * w, 3 * w, -h, 2 * h],
+    }
+
+
+def attach_viscous_pure_shear(spec, info) -> list:
+    ld = spec["loading"]
+    wl = info["walls"]
+    v = 0.5 * ld["strain_rate"] * info["width0"]
+    t = info["wall_half"]
+    lids = (wl["left"][0], wl["right"][0])
+    ctrls = [
+        ctl.DisplacementWall("left", wl["left"][0], 0, -v, ld["t0"], ld["t1"]),
+        ctl.DisplacementWall("right", wl["right"][0], 0, v, ld["t0"], ld["t1"]),
+    ]
+    for name, sign in (("bottom", 1.0), ("top", -1.0)):
+        ctrls.append(ctl.ForceWall(name, wl[name][0], 1, sign, 0.0, ld["confining_stress"],
+                                   ld["t0"], lids, 0, 2 * t))
+    return ctrls
+
+
+def hooks_viscous_pure_shear(spec, info, O) -> list:
+    m = spec["material"]
+    return [mat.ViscousMatrixHook(O, info["particle_ids"], m["stiffness"], m["viscosity"],
+                                  m.get("cutoff", 1.0), dash_half=m.get("dash_half", False))]
+
+
 FAMILIES = {
+    "viscous_pure_shear": (build_viscous_pure_shear, attach_viscous_pure_shear,
+                           hooks_viscous_pure_shear),
     "bonded_compression": (build_bonded_compression, attach_bonded_compression),
 }

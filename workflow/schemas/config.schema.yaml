@@ -31,7 +31,7 @@ $defs:
     properties:
       family:
         description: how the scene is built (yade_scripts/scenes.py FAMILIES)
-        enum: [bonded_compression]
+        enum: [bonded_compression, viscous_pure_shear]
       figure: {type: string, pattern: "^[A-Za-z0-9_]+$"}
       base: {$ref: "#/$defs/sceneParams"}
       presets:
@@ -80,7 +80,12 @@ $defs:
           density: {$ref: "#/$defs/positive"}
           cohesion: {$ref: "#/$defs/nonneg"}
           tan_phi: {$ref: "#/$defs/nonneg"}
-          viscosity: {$ref: "#/$defs/nonneg"}
+          viscosity: {$ref: "#/$defs/nonneg", description: "matrix micro-viscosity alpha (dashpot)"}
+          stiffness: {$ref: "#/$defs/positive", description: "matrix elastic k (pair k/(r1+r2))"}
+          cutoff: {type: number, minimum: 0.5, maximum: 2.0, description: "dashpot range / (r1+r2)"}
+          dash_half: {type: boolean, description: "dashpot length (r1+r2)/2 instead of r1+r2"}
+          rot_damping: {$ref: "#/$defs/nonneg", description: "rotational damping gamma (1/time)"}
+          bond_model: {enum: [yade_scaled, brittle_beam], description: "bond constants"}
           bond_detection_factor: {type: number, minimum: 1.0, maximum: 1.5}
       loading:
         type: object
@@ -90,6 +95,10 @@ $defs:
           t0: {$ref: "#/$defs/step"}
           t1: {$ref: "#/$defs/step"}
           confining_force: {$ref: "#/$defs/nonneg"}
+          confining_stress: {$ref: "#/$defs/nonneg", description: "force per current length"}
+          wall_mass: {$ref: "#/$defs/positive"}
+          final_strain: {type: number, exclusiveMinimum: 0, maximum: 1,
+                         description: "if given, run.steps follows from it"}
       run:
         type: object
         additionalProperties: false

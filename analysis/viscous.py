@@ -1,0 +1,73 @@
+"""Pure-shear reduction of the quasi-viscous matrix runs (pure functions, model units, 2D).
+
+Walls: ``left``/``right`` (normal x, displacement-controlled, moving apart) and
+``bottom``/``top`` (normal y, force-controlled confinement). Stresses are compression-positive
+wall forces per unit length of the loaded face: sigma_xx = (F_right - F_left) / 2 / H,
+sigma_yy = (F_top - F_bottom) / 2 / W, with W, H the current inner-face distances. The
+differential stress is sigma_yy - sigma_xx (the extension direction x is the least compressive).
+
+Strain rate: the imposed true extension rate d ln W / dt, fitted over the steady window. For an
+incompressible Newtonian fluid in 2D pure shear sigma_yy - sigma_xx = 4 eta eps_dot; the thesis
+(and Abe & Urai 2012) quote the slope of differential stress against strain rate as the
+"macroscopic viscosity" (4.03 +/- 0.31 for alpha = 0.1): we tabulate that slope, and slope / 4.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+
+def pure_shear_series(ts: pd.DataFrame) -> pd.DataFrame:
+    """Per-row width, height, true strains, stresses, differential stress."""
+    w = ts["right_pos"] - ts["left_pos"]
+    h = ts["top_pos"] - ts["bottom_pos"]
+    sxx = 0.5 * (ts["right_force"] - ts["left_force"]) / h
+    syy = 0.5 * (ts["top_force"] - ts["bottom_force"]) / w
+    return pd.DataFrame({
+        "step": ts["step"], "time": ts["time"], "width": w, "height": h,
+        "strain_x": np.log(w / float(w.iloc[0])), "strain_y": np.log(h / float(h.iloc[0])),
+        "sigma_xx": sxx, "sigma_yy": syy, "sigma_diff": syy - sxx,
+    })
+
+
+def steady_state(series: pd.DataFrame, window: tuple[float, float]) -> dict:
+    """Mean stresses and fitted strain rates over the rows whose x strain lies in ``window``
+    (fractions of the final x strain), e.g. (0.4, 1.0)."""
+    ex = series["strain_x"].to_numpy()
+    lo, hi = window[0] * ex[-1], window[1] * ex[-1]
+    sel = series[(ex >= lo) & (ex <= hi)]
+    if len(sel) < 3:
+        raise ValueError(f"steady window {window} holds {len(sel)} rows (< 3)")
+    t = sel["time"].to_numpy()
+    rate_x = np.polyfit(t, sel["strain_x"].to_numpy(), 1)[0]
+    rate_y = np.polyfit(t, sel["strain_y"].to_numpy(), 1)[0]
+    d = sel["sigma_diff"].to_numpy()
+    return {
+        "strain_rate": float(rate_x), "strain_rate_y": float(rate_y),
+        "sigma_diff": float(d.mean()), "sigma_diff_sem": float(d.std(ddof=1) / np.sqrt(len(d))),
+        "sigma_xx": float(sel["sigma_xx"].mean()), "sigma_yy": float(sel["sigma_yy"].mean()),
+        "n_rows": int(len(sel)),
+    }
+
+
+def fit_viscosity(strain_rate, sigma_diff) -> dict:
+    """Least-squares line sigma_diff = slope * strain_rate + intercept with standard errors.
+
+    ``slope`` is the thesis's macroscopic viscosity; ``eta_newtonian`` = slope / 4.
+    """
+    x = np.asarray(strain_rate, float)
+    y = np.asarray(sigma_diff, float)
+    if len(x) < 2:
+        raise ValueError("need at least two strain rates")
+    if len(x) == 2:
+        slope, icpt = np.polyfit(x, y, 1)
+        s_slope = s_icpt = float("nan")
+    else:
+        (slope, icpt), cov = np.polyfit(x, y, 1, cov="unscaled")
+        resid = y - (slope * x + icpt)
+        s2 = float(resid @ resid) / (len(x) - 2)
+        s_slope, s_icpt = float(np.sqrt(cov[0, 0] * s2)), float(np.sqrt(cov[1, 1] * s2))
+    return {"slope": float(slope), "slope_std": s_slope, "intercept": float(icpt),
+            "intercept_std": s_icpt, "eta_newtonian": float(slope) / 4.0,
+            "eta_newtonian_std": s_slope / 4.0, "n_rates": int(len(x))}

@@ -1,0 +1,213 @@
+"""Small YADE scenes for the DEM tests, run in a subprocess (YADE's O is a process singleton and
+must not share a process with PyPI vtk): ``python tests/dem_cases.py CASE`` prints one JSON line.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from yade_scripts.yade_env import import_yade  # noqa: E402
+
+import_yade(threads=1, pypi_vtk=False)
+from yade import O, utils  # noqa: E402
+
+from yade_scripts import controllers as ctl  # noqa: E402
+from yade_scripts import materials as mat  # noqa: E402
+
+
+def _disc(x, y, r, material, density=1.0, mask=None):
+    b = utils.sphere((x, y, 0.0), r, material=material)
+    b.state.blockedDOFs = "zXY"
+    mat.set_disc_mass(b, density)
+    if mask is not None:
+        b.groupMask = mask
+    return O.bodies.append(b)
+
+
+def _state(ids):
+    out = []
+    for i in ids:
+        st = O.bodies[i].state
+        out.append([st.pos[0], st.pos[1], st.vel[0], st.vel[1]])
+    return np.array(out)
+
+
+def _xy(i):
+    p = O.bodies[i].state.pos
+    return np.array([p[0], p[1]])
+
+
+def case_dashpot_two():
+    """Two overlapping matrix discs: hook force vs the formula, and the force YADE applies."""
+    O.reset()
+    m = mat.matrix_material(O, 1.0)
+    a = _disc(0.0, 0.0, 0.5, m, mask=mat.MATRIX_MASK)
+    b = _disc(0.6, 0.35, 0.3, m, mask=mat.MATRIX_MASK)
+    O.bodies[a].state.vel = (0.1, 0.05, 0)
+    O.bodies[b].state.vel = (-0.02, 0.03, 0)
+    O.engines = mat.matrix_engines()
+    O.dt = 1e-3
+    k, alpha = 1.0, 0.1
+    hook = mat.ViscousMatrixHook(O, [a, b], k, alpha, 1.0)
+    st0 = _state([a, b])
+    dvec = st0[0, :2] - st0[1, :2]
+    d = float(np.linalg.norm(dvec))
+    s = 0.8
+    f_expect = k / s * (s - d) * dvec / d - alpha * s / d * (st0[0, 2:] - st0[1, 2:])
+    f_hook = hook.forces()
+    hook.apply(O, 0)
+    O.step()
+    st1 = _state([a, b])
+    ma, mb = O.bodies[a].state.mass, O.bodies[b].state.mass
+    f_applied = np.array([(st1[0, 2:] - st0[0, 2:]) * ma / O.dt,
+                          (st1[1, 2:] - st0[1, 2:]) * mb / O.dt])
+    n_yade = sum(1 for i in O.interactions if i.isReal)
+    return {"f_expect": f_expect.tolist(), "f_hook": f_hook.tolist(),
+            "f_applied": f_applied.tolist(), "n_yade_interactions": n_yade, "d": d}
+
+
+def case_matrix_cluster():
+    """A free cluster of matrix discs with random velocities: momentum conservation, energy
+    dissipation, and the hook's cost per disc-step."""
+    import time
+
+    from yade_scripts.packing import generate
+
+    O.reset()
+    m = mat.matrix_material(O, 1.0)
+    p = generate(30.0, 30.0, 0.2, 1.0, seed=2, log=lambda *_: None)
+    # zero-overlap start: elastic energy 0, so a dissipative model must end with less KE
+    ids = [_disc(x, y, r, m, mask=mat.MATRIX_MASK)
+           for (x, y), r in zip(p["pos"], p["radius"], strict=True)]
+    rng = np.random.default_rng(0)
+    for i in ids:
+        O.bodies[i].state.vel = (*rng.normal(0, 1e-2, 2), 0.0)
+    O.engines = mat.matrix_engines()
+    O.dt = 0.04
+    hook = mat.ViscousMatrixHook(O, ids, 1.0, 0.1, 1.0)
+    mass = np.array([O.bodies[i].state.mass for i in ids])
+
+    def mom_ke():
+        v = _state(ids)[:, 2:]
+        return (mass[:, None] * v).sum(axis=0), 0.5 * float((mass[:, None] * v * v).sum())
+
+    p0, ke0 = mom_ke()
+    n0 = None
+    t = time.perf_counter()
+    steps = 200
+    for k in range(steps):
+        hook.apply(O, k)
+        O.step()
+        if k == 0:
+            n0 = hook.n_pairs
+    wall = time.perf_counter() - t
+    p1, ke1 = mom_ke()
+    return {"p0": p0.tolist(), "p1": p1.tolist(), "ke0": ke0, "ke1": ke1,
+            "momentum_scale": float(np.sum(mass) * 1e-2), "n_pairs": n0, "n": len(ids),
+            "us_per_disc_step_total": wall / steps / len(ids) * 1e6,
+            "us_per_disc_step_hook": hook.seconds / steps / len(ids) * 1e6}
+
+
+def case_brittle_beam():
+    """Bond constants after creation, and the tensile strength of one bond pulled apart."""
+    O.reset()
+    E, nu, C, tphi = 1.0, 0.3, 0.01, 0.6
+    bm = mat.bonded_material(O, E, nu, 1.0, C, tphi)
+    a = _disc(0.0, 0.0, 0.5, bm)
+    b = _disc(0.8, 0.0, 0.3, bm)
+    c = _disc(0.0, 0.9, 0.4, bm)
+    O.engines = mat.bonded_engines(1.1, 0.0)
+    O.dt = 1e-3
+    O.step()
+    n_set = mat.finish_bonding(O, {"young": E, "poisson": nu, "cohesion": C, "tan_phi": tphi})
+    phys = [i.phys for i in O.interactions if i.isReal]
+    consts = [[p.kn, p.ks, p.kr, p.ktw, p.normalAdhesion, p.shearAdhesion] for p in phys]
+    # pull b away from a along x at constant slow speed; a fixed, c fixed
+    for i in (a, c):
+        O.bodies[i].state.blockedDOFs = "xyzXYZ"
+        O.bodies[i].state.vel = (0, 0, 0)
+    O.bodies[b].state.blockedDOFs = "xyzXYZ"
+    O.bodies[b].state.vel = (1e-2, 0, 0)
+    fmax = 0.0
+    broke_at = None
+    for k in range(4000):
+        O.step()
+        if not O.interactions.has(a, b) or not O.interactions[a, b].isReal or \
+                O.interactions[a, b].phys.cohesionBroken:
+            broke_at = k
+            break
+        fmax = max(fmax, -float(O.interactions[a, b].phys.normalForce.dot(
+            O.interactions[a, b].geom.normal)))
+    return {"n_set": n_set, "consts": consts, "fmax": fmax, "broke_at": broke_at,
+            "expect": [math.pi * E, math.pi * E / (2 * (1 + nu)), math.pi * E,
+                       math.pi * E / (2 * (1 + nu)), math.pi * C / tphi, math.pi * C],
+            "dt": O.dt, "v": 1e-2}
+
+
+def case_walls():
+    """DisplacementWall ramp, ForceWall acceleration and force * length, BoundRow bonded and
+    soft, RotatingWall angle."""
+    O.reset()
+    wm = mat.wall_material(O, 1.0)
+    dm = mat.matrix_material(O, 1.0)
+    O.engines = mat.matrix_engines()
+    O.dt = 0.01
+    left = ctl.make_wall(O, (-1, 5, 0), (1, 10, 2), wm, dynamic=False, axis=0)
+    right = ctl.make_wall(O, (21, 5, 0), (1, 10, 2), wm, dynamic=False, axis=0)
+    fw = ctl.make_wall(O, (10, 30, 0), (5, 1, 2), wm, dynamic=True, axis=1, mass=2.0)
+    top = ctl.make_wall(O, (10, 11, 0), (12, 1, 2), wm, dynamic=False, axis=1)
+    bot = ctl.make_wall(O, (10, -11, 0), (12, 1, 2), wm, dynamic=False, axis=1)
+    side = ctl.make_wall(O, (40, 0, 0), (1, 10, 2), wm, dynamic=False, axis=0)
+    # rows tied to the top wall: one bonded, one soft (soft disc also slides along x)
+    pb = _disc(5.0, 9.5, 0.5, dm)
+    ps = _disc(15.0, 9.5, 0.5, dm)
+    O.bodies[ps].state.vel = (0.2, 0, 0)
+    dwall = ctl.DisplacementWall("right", right, 0, 0.3, 10, 60)
+    fwall = ctl.ForceWall("f", fw, 1, -1.0, force=0.05, force_per_length=0.01, ramp_steps=20,
+                          length_ids=(left, right), length_axis=0, length_offset=2.0)
+    topw = ctl.DisplacementWall("top", top, 0, 0.5, 0, 30)
+    rows = [ctl.BoundRow("b", top, [pb], 1, "bonded"), ctl.BoundRow("s", top, [ps], 1, "soft")]
+    for r in rows:
+        r.setup(O)
+    rot = ctl.RotatingWall("side", side, top, bot, 22.0, x_rel0=0.0)
+    ctrls = [dwall, fwall, topw, *rows, rot]
+    x0_right = O.bodies[right].state.pos[0]
+    pb0 = _xy(pb)
+    top0 = _xy(top)
+    ps0 = _xy(ps)
+    v_f = 0.0
+    requested = []
+    n = 150
+    for k in range(n):
+        for c in ctrls:
+            c.apply(O, k)
+        f_req = fwall.requested_force(O, k)
+        requested.append(f_req)
+        v_f += -f_req / 2.0 * O.dt  # expected velocity of the free force wall (mass 2)
+        O.step()
+    length = O.bodies[right].state.pos[0] - O.bodies[left].state.pos[0] - 2.0
+    return {
+        "right_pos": O.bodies[right].state.pos[0],
+        "right_target": dwall.target_position(x0_right, n, O.dt),
+        "force_wall_vel": O.bodies[fw].state.vel[1], "force_wall_vel_expect": v_f,
+        "requested_last": requested[-1], "requested_expect": 0.05 + 0.01 * length,
+        "bonded_disp": (_xy(pb) - pb0).tolist(),
+        "top_disp": (_xy(top) - top0).tolist(),
+        "soft_disp": (_xy(ps) - ps0).tolist(),
+        "soft_expect_x": 0.2 * n * O.dt,
+        "rot_angle": rot.current_angle(O), "rot_expect": math.atan(
+            (O.bodies[top].state.pos[0] - O.bodies[bot].state.pos[0]) / 22.0),
+    }
+
+
+if __name__ == "__main__":
+    res = globals()[f"case_{sys.argv[1]}"]()
+    print("RESULT " + json.dumps(res, default=float))

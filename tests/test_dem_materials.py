@@ -1,0 +1,90 @@
+"""Materials: the quasi-viscous matrix kernel (no YADE) and in YADE (dashpot force, applied force,
+momentum, dissipation, cost), and ESyS BrittleBeam bond constants and tensile strength."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+
+import numpy as np
+import pytest
+from conftest import PY, ROOT, run_env
+
+from yade_scripts.viscous_kernel import matrix_forces, matrix_forces_reference
+
+
+def run_case(name: str) -> dict:
+    r = subprocess.run([PY, str(ROOT / "tests/dem_cases.py"), name], capture_output=True,
+                       text=True, env=run_env(), timeout=300)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    line = [ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")][-1]
+    return json.loads(line[7:])
+
+
+def test_kernel_matches_reference_and_formula():
+    rng = np.random.default_rng(1)
+    n = 200
+    pos = rng.uniform(0, 8, (n, 2))
+    rad = rng.uniform(0.2, 1.0, n)
+    vel = rng.normal(0, 1, (n, 2))
+    dbl = rng.random(n) < 0.3
+    for cutoff, half in ((1.0, False), (1.3, True)):
+        out = np.empty((n, 2))
+        npairs = matrix_forces(pos, vel, rad, 1.0, 0.1, cutoff, dbl, half, out)
+        ref = matrix_forces_reference(pos, vel, rad, 1.0, 0.1, cutoff, dbl, half)
+        assert npairs > 0
+        assert np.allclose(out, ref, rtol=1e-12, atol=1e-12)
+        assert np.allclose(out.sum(axis=0), 0.0, atol=1e-10)  # action = reaction
+
+
+def test_kernel_two_particles_formula():
+    pos = np.array([[0.0, 0.0], [0.9, 0.0]])
+    vel = np.array([[0.0, 1.0], [0.0, 0.0]])
+    rad = np.array([0.5, 0.5])
+    out = np.empty((2, 2))
+    matrix_forces(pos, vel, rad, 2.0, 0.1, 1.0, np.zeros(2, bool), False, out)
+    # elastic 2/1 * 0.1 pushes 0 to -x; dashpot -0.1 * 1 / 0.9 * (0, 1)
+    assert out[0] == pytest.approx([-0.2, -0.1 / 0.9], rel=1e-12)
+    # beyond the cutoff nothing; inside cutoff 1.2 only the dashpot
+    pos[1, 0] = 1.1
+    matrix_forces(pos, vel, rad, 2.0, 0.1, 1.0, np.zeros(2, bool), False, out)
+    assert np.all(out == 0)
+    matrix_forces(pos, vel, rad, 2.0, 0.1, 1.2, np.zeros(2, bool), False, out)
+    assert out[0] == pytest.approx([0.0, -0.1 / 1.1], rel=1e-12)
+
+
+@pytest.mark.yade
+def test_dashpot_force_in_yade():
+    r = run_case("dashpot_two")
+    assert r["n_yade_interactions"] == 0  # avoidSelfInteractionMask keeps YADE out
+    fe = np.array(r["f_expect"])
+    assert np.allclose(r["f_hook"][0], fe, rtol=1e-12)
+    # the force YADE applied (m dv / dt) equals the requested one
+    assert np.allclose(r["f_applied"][0], fe, rtol=1e-9)
+    assert np.allclose(r["f_applied"][1], -fe, rtol=1e-9)
+
+
+@pytest.mark.yade
+def test_matrix_cluster_momentum_energy_cost():
+    r = run_case("matrix_cluster")
+    dp = np.abs(np.array(r["p1"]) - np.array(r["p0"])).max()
+    assert dp < 1e-9 * r["momentum_scale"]
+    assert r["ke1"] < r["ke0"]  # dissipative: starts without elastic energy
+    assert r["n_pairs"] > 0
+    print(f"viscous matrix: {r['us_per_disc_step_total']:.2f} us/disc-step "
+          f"(hook {r['us_per_disc_step_hook']:.2f}) for {r['n']} discs")
+
+
+@pytest.mark.yade
+def test_brittle_beam_constants_and_tensile_strength():
+    r = run_case("brittle_beam")
+    assert r["n_set"] == 2
+    for c in r["consts"]:
+        assert np.allclose(c, r["expect"], rtol=1e-12)
+    fn_max = r["expect"][4]  # pi C / tan(phi)
+    # the bond breaks within one step of reaching the tensile strength
+    step_force = r["expect"][0] * r["v"] * r["dt"]
+    assert r["broke_at"] is not None
+    assert abs(r["fmax"] - fn_max) <= step_force + 1e-12
+    assert math.isclose(r["fmax"], fn_max, rel_tol=2e-3)

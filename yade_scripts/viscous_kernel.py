@@ -1,0 +1,124 @@
+"""Pair forces of the quasi-viscous matrix (Abe & Urai 2012; ESyS ``NRotElastic`` +
+``LinearDashpot``), in numba, without YADE (unit-tested on its own).
+
+For every pair (i, j) of matrix discs with centre distance d < cutoff (r_i + r_j):
+- elastic, repulsive only: F_i = k / (r_i + r_j) * (r_i + r_j - d) * n_ji while d < r_i + r_j
+  (ESyS NRotElastic in 2D with scaling on, ../shared/docs/esys-to-yade.md);
+- dashpot on the full relative velocity of the centres, no torque:
+  F_i = -alpha * dash_len * (v_i - v_j) / d with dash_len = r_i + r_j (ESyS LinearDashpot as read
+  from its source; the thesis text writes (r_i + r_j)/2: pass ``dash_half=True`` for that);
+- every pair's force times ``pair_factor[i] * pair_factor[j]`` style doubling: pairs whose both
+  ``double[i]`` and ``double[j]`` are true get twice the elastic and dashpot force (the ESyS tag
+  masks of the thesis scripts; off by default).
+Forces on i and j are equal and opposite (momentum is conserved to round-off).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True)
+def matrix_forces(pos, vel, rad, k, alpha, cutoff, double, dash_half, out):
+    """pos, vel (M, 2); rad (M,); double (M,) bool; out (M, 2) is overwritten.
+    Returns the number of interacting pairs."""
+    m = pos.shape[0]
+    for i in range(m):
+        out[i, 0] = 0.0
+        out[i, 1] = 0.0
+    if m == 0:
+        return 0
+    rmax = 0.0
+    xmin = pos[0, 0]
+    ymin = pos[0, 1]
+    xmax = xmin
+    ymax = ymin
+    for i in range(m):
+        rmax = max(rmax, rad[i])
+        xmin = min(xmin, pos[i, 0])
+        xmax = max(xmax, pos[i, 0])
+        ymin = min(ymin, pos[i, 1])
+        ymax = max(ymax, pos[i, 1])
+    cs = 2.0 * rmax * max(cutoff, 1.0)
+    nx = int((xmax - xmin) / cs) + 1
+    ny = int((ymax - ymin) / cs) + 1
+    # counting sort into cells
+    cell = np.empty(m, dtype=np.int64)
+    count = np.zeros(nx * ny + 1, dtype=np.int64)
+    for i in range(m):
+        ci = int((pos[i, 0] - xmin) / cs)
+        cj = int((pos[i, 1] - ymin) / cs)
+        c = ci * ny + cj
+        cell[i] = c
+        count[c + 1] += 1
+    for c in range(nx * ny):
+        count[c + 1] += count[c]
+    order = np.empty(m, dtype=np.int64)
+    fill = count[:-1].copy()
+    for i in range(m):
+        order[fill[cell[i]]] = i
+        fill[cell[i]] += 1
+    npairs = 0
+    for i in range(m):
+        ci = cell[i] // ny
+        cj = cell[i] % ny
+        for di in range(-1, 2):
+            a = ci + di
+            if a < 0 or a >= nx:
+                continue
+            for dj in range(-1, 2):
+                b = cj + dj
+                if b < 0 or b >= ny:
+                    continue
+                c = a * ny + b
+                for q in range(count[c], count[c + 1]):
+                    j = order[q]
+                    if j <= i:
+                        continue
+                    dx = pos[i, 0] - pos[j, 0]
+                    dy = pos[i, 1] - pos[j, 1]
+                    d2 = dx * dx + dy * dy
+                    s = rad[i] + rad[j]
+                    lim = cutoff * s
+                    if d2 >= lim * lim or d2 == 0.0:
+                        continue
+                    d = np.sqrt(d2)
+                    f = 2.0 if (double[i] and double[j]) else 1.0
+                    fx = 0.0
+                    fy = 0.0
+                    if d < s:
+                        fe = f * k / s * (s - d)  # repulsive: along +n on i (n = (pi - pj)/d)
+                        fx += fe * dx / d
+                        fy += fe * dy / d
+                    c_d = f * alpha * (0.5 * s if dash_half else s) / d
+                    fx -= c_d * (vel[i, 0] - vel[j, 0])
+                    fy -= c_d * (vel[i, 1] - vel[j, 1])
+                    out[i, 0] += fx
+                    out[i, 1] += fy
+                    out[j, 0] -= fx
+                    out[j, 1] -= fy
+                    npairs += 1
+    return npairs
+
+
+def matrix_forces_reference(pos, vel, rad, k, alpha, cutoff, double=None, dash_half=False):
+    """Plain numpy O(M^2) version of :func:`matrix_forces` (for tests)."""
+    m = len(rad)
+    double = np.zeros(m, bool) if double is None else double
+    out = np.zeros((m, 2))
+    for i in range(m):
+        for j in range(i + 1, m):
+            dvec = pos[i] - pos[j]
+            d = np.linalg.norm(dvec)
+            s = rad[i] + rad[j]
+            if d >= cutoff * s:
+                continue
+            f = 2.0 if (double[i] and double[j]) else 1.0
+            F = np.zeros(2)
+            if d < s:
+                F += f * k / s * (s - d) * dvec / d
+            F -= f * alpha * (0.5 * s if dash_half else s) / d * (vel[i] - vel[j])
+            out[i] += F
+            out[j] -= F
+    return out
