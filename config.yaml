@@ -37,32 +37,41 @@ scenes:
       c0.01: {}
       c0.02: {material: {cohesion: 0.02}}
 
-  # Issue 4 calibration: quasi-viscous matrix (Abe & Urai 2012) under pure shear at several strain
-  # rates -> differential stress vs strain rate -> macroscopic viscosity (thesis: alpha = 0.1
-  # gives 4.03 +/- 0.31). Left/right walls pull apart, top/bottom walls hold a confining stress.
+  # Issue 4 calibration: quasi-viscous matrix (Abe & Urai 2012) under pure shear at four strain
+  # rates x three packing seeds -> differential stress vs strain rate -> macroscopic viscosity
+  # (thesis: alpha = 0.1 gives 4.03 +/- 0.31). Left/right walls pull apart, top/bottom walls hold
+  # a confining stress (the thesis's ch. 7 loading). Variant names: r<rate>.s<seed>.
   viscous_calibration:
     family: viscous_pure_shear
     base:
       seed: 1
       packing: {width: 40.0, height: 40.0, r_min: 0.2, r_max: 1.0}
       material: {young: 1.0, density: 1.0, stiffness: 1.0, viscosity: 0.1, cutoff: 1.0}
-      loading: {strain_rate: 1.0e-3, t0: 1000, t1: 2000, confining_stress: 0.03,
-                wall_mass: 1.0, final_strain: 0.10}
-      run: {steps: 1, dt_factor: 0.2, newton_damping: 0.0, record_every: 25,
+      loading: {strain_rate: 1.0e-3, t0: 1000, t1: 2000, confining_stress: 0.02,
+                wall_mass: 1.0, final_strain: 0.08}
+      run: {steps: 1, dt_factor: 0.2, newton_damping: 0.0, record_every: 50,
             events_every: 1000, snapshot_every: 0, vtk_every: 0, checkpoint_every: 0,
             keep_checkpoints: 1, progress_seconds: 30, max_steps: 2000000, max_wall_s: 86400}
       guards: {max_speed: 1.0}
     presets:
       smoke:
         packing: {width: 16.0, height: 16.0}
-        loading: {final_strain: 0.05}
-        run: {progress_seconds: 5}
+        loading: {final_strain: 0.02, t0: 500, t1: 1000}
+        run: {progress_seconds: 5, record_every: 25}
       quick: {}
       paper:
         packing: {width: 80.0, height: 80.0}
         loading: {final_strain: 0.15}
     variants:
-      r2.5e-4: {loading: {strain_rate: 2.5e-4}}
-      r5e-4: {loading: {strain_rate: 5.0e-4}}
-      r1e-3: {loading: {strain_rate: 1.0e-3}}
-      r2e-3: {loading: {strain_rate: 2.0e-3}}
+      r1.0e-4.s1: {seed: 1, loading: {strain_rate: 1.0e-4}}
+      r2.0e-4.s1: {seed: 1, loading: {strain_rate: 2.0e-4}}
+      r4.0e-4.s1: {seed: 1, loading: {strain_rate: 4.0e-4}}
+      r8.0e-4.s1: {seed: 1, loading: {strain_rate: 8.0e-4}}
+      r1.0e-4.s2: {seed: 2, loading: {strain_rate: 1.0e-4}}
+      r2.0e-4.s2: {seed: 2, loading: {strain_rate: 2.0e-4}}
+      r4.0e-4.s2: {seed: 2, loading: {strain_rate: 4.0e-4}}
+      r8.0e-4.s2: {seed: 2, loading: {strain_rate: 8.0e-4}}
+      r1.0e-4.s3: {seed: 3, loading: {strain_rate: 1.0e-4}}
+      r2.0e-4.s3: {seed: 3, loading: {strain_rate: 2.0e-4}}
+      r4.0e-4.s3: {seed: 3, loading: {strain_rate: 4.0e-4}}
+      r8.0e-4.s3: {seed: 3, loading: {strain_rate: 8.0e-4}}

@@ -71,3 +71,57 @@ def fit_viscosity(strain_rate, sigma_diff) -> dict:
     return {"slope": float(slope), "slope_std": s_slope, "intercept": float(icpt),
             "intercept_std": s_icpt, "eta_newtonian": float(slope) / 4.0,
             "eta_newtonian_std": s_slope / 4.0, "n_rates": int(len(x))}
+
+
+THESIS_MACRO_VISCOSITY = (4.03, 0.31)  # alpha = 0.1 (Abe & Urai 2012, thesis 7.2)
+STEADY_WINDOW = (0.4, 1.0)
+
+
+def run_summary(spec: dict, meta: dict, ts: pd.DataFrame, window=STEADY_WINDOW) -> dict:
+    """One row per run: identifiers, steady-state rates and stresses, wall time."""
+    ss = steady_state(pure_shear_series(ts), window)
+    return {"scene": spec["scene"], "variant": spec["variant"], "preset": spec["preset"],
+            "seed": spec["seed"], "width": spec["packing"]["width"],
+            "n_particles": meta.get("n_particles"),
+            "viscosity_micro": spec["material"]["viscosity"],
+            "dash_half": spec["material"].get("dash_half", False),
+            "confining_stress": spec["loading"]["confining_stress"],
+            "imposed_rate": spec["loading"]["strain_rate"], **ss,
+            "wall_s": meta.get("wall_s")}
+
+
+def calibration_rows(runs: pd.DataFrame) -> tuple[pd.DataFrame, dict]:
+    """Per (scene, seed) linear fit; rows of the calibration table: mean +/- std over seeds
+    of the slope (the thesis's macroscopic viscosity), the Newtonian eta = slope / 4, and the
+    rate-independent intercept."""
+    fits = {}
+    for (scene, seed), g in runs.groupby(["scene", "seed"]):
+        fits[(scene, seed)] = fit_viscosity(g["strain_rate"], g["sigma_diff"])
+    rows = []
+    for scene, g in runs.groupby("scene"):
+        seeds = sorted(g["seed"].unique())
+        f = [fits[(scene, s)] for s in seeds]
+        pooled = fit_viscosity(g["strain_rate"], g["sigma_diff"])
+        ident = {"material": f"quasi_viscous_matrix_alpha{g['viscosity_micro'].iloc[0]:g}"
+                             + ("_halfD" if bool(g["dash_half"].iloc[0]) else ""),
+                 "scene": scene, "preset": g["preset"].iloc[0],
+                 "n_particles": int(g["n_particles"].mean()),
+                 "wall_s_total": float(g["wall_s"].sum())}
+        for prop, key, thesis, note in (
+            ("macro_viscosity", "slope", THESIS_MACRO_VISCOSITY[0],
+             "slope of sigma_diff vs d ln W/dt; thesis std 0.31"),
+            ("newtonian_viscosity", "eta_newtonian", float("nan"), "slope / 4 (2D pure shear)"),
+            ("rate_independent_stress", "intercept", float("nan"),
+             f"intercept at confining {g['confining_stress'].iloc[0]:g}"),
+        ):
+            vals = np.array([x[key] for x in f])
+            rows.append({**ident, "property": prop, "value": float(vals.mean()),
+                         "std": float(vals.std(ddof=1)) if len(vals) > 1 else float("nan"),
+                         "n_runs": int(len(g)), "n_seeds": int(len(seeds)),
+                         "pooled_value": pooled[key],
+                         "pooled_std": pooled.get(f"{key}_std", float("nan")),
+                         "thesis_value": thesis, "note": note})
+    cols = ["material", "property", "value", "std", "n_runs", "thesis_value", "n_seeds",
+            "pooled_value", "pooled_std", "scene", "preset", "n_particles", "wall_s_total",
+            "note"]
+    return pd.DataFrame(rows)[cols], fits

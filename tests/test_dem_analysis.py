@@ -1,0 +1,66 @@
+"""Pure-shear analysis on synthetic time series (no YADE)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from analysis.viscous import (
+    calibration_rows,
+    fit_viscosity,
+    pure_shear_series,
+    steady_state,
+)
+
+
+def synthetic_ts(rate, eta_app, p=0.02, w0=40.0, h0=40.0, n=200, dt=1.0, noise=0.0, seed=0):
+    """Isochoric pure shear at true rate `rate`: sigma_yy = p, sigma_xx = p - eta_app rate."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(n) * dt
+    w = w0 * np.exp(rate * t)
+    h = h0 * np.exp(-rate * t)
+    sxx = p - eta_app * rate + noise * rng.normal(size=n)
+    fx = sxx * h  # force on each side wall
+    fy = p * w
+    return pd.DataFrame({"step": np.arange(n), "time": t, "left_pos": -0.5 * w,
+                         "right_pos": 0.5 * w, "left_force": -fx, "right_force": fx, "bottom_pos": -0.5 * h,
+                         "top_pos": 0.5 * h, "bottom_force": -fy, "top_force": fy})
+
+
+def test_series_and_steady_state_recover_inputs():
+    s = pure_shear_series(synthetic_ts(1e-3, 4.0))
+    assert np.allclose(s["sigma_yy"], 0.02)
+    assert np.allclose(s["sigma_diff"], 4e-3)
+    ss = steady_state(s, (0.4, 1.0))
+    assert ss["strain_rate"] == pytest.approx(1e-3, rel=1e-9)
+    assert ss["strain_rate_y"] == pytest.approx(-1e-3, rel=1e-9)
+    assert ss["sigma_diff"] == pytest.approx(4e-3, rel=1e-9)
+
+
+def test_fit_recovers_slope_and_intercept_with_uncertainty():
+    rates = np.array([1e-4, 2e-4, 4e-4, 8e-4])
+    rng = np.random.default_rng(3)
+    diff = 0.009 + 4.0 * rates + rng.normal(0, 2e-5, len(rates))
+    f = fit_viscosity(rates, diff)
+    assert f["slope"] == pytest.approx(4.0, abs=3 * f["slope_std"] + 1e-9)
+    assert f["intercept"] == pytest.approx(0.009, abs=3 * f["intercept_std"] + 1e-12)
+    assert 0 < f["slope_std"] < 0.5
+    assert f["eta_newtonian"] == pytest.approx(f["slope"] / 4)
+
+
+def test_calibration_rows_mean_and_std_over_seeds():
+    rows = []
+    for seed, eta in ((1, 3.0), (2, 4.0), (3, 5.0)):
+        for r in (1e-4, 2e-4, 4e-4):
+            ss = steady_state(pure_shear_series(synthetic_ts(r, eta)), (0.4, 1.0))
+            rows.append({"scene": "v", "seed": seed, "preset": "smoke", "n_particles": 100,
+                         "wall_s": 1.0, "viscosity_micro": 0.1, "dash_half": False,
+                         "confining_stress": 0.02, **ss})
+    table, fits = calibration_rows(pd.DataFrame(rows))
+    mv = table[table["property"] == "macro_viscosity"].iloc[0]
+    assert mv["value"] == pytest.approx(4.0, rel=1e-6)
+    assert mv["std"] == pytest.approx(1.0, rel=1e-6)
+    assert mv["n_runs"] == 9 and mv["thesis_value"] == 4.03
+    assert set(table.columns) >= {"material", "property", "value", "std", "n_runs",
+                                  "thesis_value"}

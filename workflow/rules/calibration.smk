@@ -1,0 +1,44 @@
+# Stage 5 (issue 4): calibration of the DEM materials -> results/calibration/materials.csv, the
+# table later chapters read (material, property, value, std, n_runs, thesis_value, ...).
+# Include from the Snakefile after simulate.smk:  include: "workflow/rules/calibration.smk"
+
+
+def _family_runs(family, name):
+    return [f"results/runs/{s}/{v}/{name}" for (s, v), spec in RUNS.items()
+            if spec["family"] == family]
+
+
+localrules:
+    calibration_table,
+
+
+rule calibration_viscous:
+    input:
+        specs=_family_runs("viscous_pure_shear", "spec.json"),
+        metas=_family_runs("viscous_pure_shear", "meta.json"),
+        series=_family_runs("viscous_pure_shear", "timeseries.csv"),
+    output:
+        runs="results/calibration/viscous_runs.csv",
+        rows="results/calibration/parts/viscous.csv",
+        figure="results/calibration/fig_viscous_calibration.png",
+    log:
+        "results/calibration/viscous.log",
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/calibration_viscous.py"
+
+
+rule calibration_table:
+    input:
+        parts=["results/calibration/parts/viscous.csv"],
+    output:
+        "results/calibration/materials.csv",
+    log:
+        "results/calibration/materials.log",
+    run:
+        import pandas as pd
+
+        pd.concat([pd.read_csv(p) for p in input.parts]).to_csv(output[0], index=False)
+        Path(log[0]).write_text(f"{len(input.parts)} parts\n")
