@@ -24,8 +24,9 @@ def synthetic_ts(rate, eta_app, p=0.02, w0=40.0, h0=40.0, n=200, dt=1.0, noise=0
     fx = sxx * h  # force on each side wall
     fy = p * w
     return pd.DataFrame({"step": np.arange(n), "time": t, "left_pos": -0.5 * w,
-                         "right_pos": 0.5 * w, "left_force": -fx, "right_force": fx, "bottom_pos": -0.5 * h,
-                         "top_pos": 0.5 * h, "bottom_force": -fy, "top_force": fy})
+                         "right_pos": 0.5 * w, "left_force": -fx, "right_force": fx,
+                         "bottom_pos": -0.5 * h, "top_pos": 0.5 * h, "bottom_force": -fy,
+                         "top_force": fy})
 
 
 def test_series_and_steady_state_recover_inputs():
