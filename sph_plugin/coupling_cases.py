@@ -34,7 +34,14 @@ C0 = 1.0
 
 
 def _yade():
+    import numba
+
     from yade_scripts.yade_env import import_yade
+
+    # numba's OpenMP layer with 2 threads next to YADE's libgomp segfaulted in O.step() after
+    # the first parallel neighbour build (measured); one numba thread (or the workqueue layer)
+    # runs clean, so the coupled cases use one thread on each side.
+    numba.set_num_threads(1)
 
     import_yade(threads=1, pypi_vtk=False)
     import yade
@@ -184,7 +191,7 @@ def couette(nx=12, ny=16, u_top=0.01, t_over_tvisc=1.0):
     }
 
 
-def piston(nx=12, ny=16, strain=0.01, v_piston=0.02, hold_factor=2.5):
+def piston(nx=12, ny=16, strain=0.01, v_piston=0.02, hold_factor=6.0):
     yade, O, utils = _yade()
     _scene(O, yade)
     fluid, cfg, bottom, top, H, L = _channel(O, utils, nx, ny, (0.0, -v_piston, 0.0))
@@ -212,7 +219,6 @@ def piston(nx=12, ny=16, strain=0.01, v_piston=0.02, hold_factor=2.5):
     tail = slice(int(0.8 * n_hold), None)
     pm = float(np.mean(p_mech[tail]))
     pt = float(np.mean(p_tait[tail]))
-    gap = H - (O.bodies[top[0]].state.pos[1] - 0.5 * DX - H + DX * 0.5) - 0.0
     piston_surface = O.bodies[top[0]].state.pos[1] - 0.5 * DX
     rho_geo = float(br.state.m[f].sum() / (L * piston_surface))
     p_geo = b_tait * ((rho_geo / RHO0) ** cfg.gamma - 1.0)
@@ -220,7 +226,7 @@ def piston(nx=12, ny=16, strain=0.01, v_piston=0.02, hold_factor=2.5):
         "steps": n_move + n_hold, "dt": br.dt, "p_piston": pm, "p_tait_mean_rho": pt,
         "rel_error": abs(pm - pt) / pt, "rho_mean": float(np.mean(rho_m[tail])),
         "rho_geometric": rho_geo, "p_tait_geometric": p_geo,
-        "rel_error_geometric": abs(pm - p_geo) / p_geo, "gap": gap,
+        "rel_error_geometric": abs(pm - p_geo) / p_geo,
         "p_piston_spread": float(np.std(p_mech[tail]) / pm), "cost_ms": br.cost_split(),
     }
 
