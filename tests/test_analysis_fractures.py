@@ -1,0 +1,89 @@
+"""analysis.fractures on synthetic break events with known traces."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from analysis.fractures import classify_mode, cluster_events, fracture_traces, mean_angle
+
+
+def line_events(x0, y0, angle_deg, n, spacing, step=100, tensile_every=1, jitter=0.0, rng=None):
+    a = np.radians(angle_deg)
+    t = np.arange(n) * spacing
+    x = x0 + t * np.cos(a)
+    y = y0 + t * np.sin(a)
+    if jitter:
+        x = x + rng.normal(0, jitter, n)
+        y = y + rng.normal(0, jitter, n)
+    mode = ["tensile" if k % tensile_every == 0 else "shear" for k in range(n)]
+    return pd.DataFrame(
+        {"step": step, "id1": np.arange(n), "id2": np.arange(n) + 1000, "x": x, "y": y,
+         "nx": 1.0, "ny": 0.0, "mode": mode}
+    )
+
+
+@pytest.fixture
+def two_lines():
+    rng = np.random.default_rng(0)
+    a = line_events(0.0, 0.0, 80.0, 30, 0.5, jitter=0.05, rng=rng)  # all tensile
+    b = line_events(50.0, 0.0, 30.0, 40, 0.5, tensile_every=2, jitter=0.05, rng=rng)  # 50 %
+    lone = pd.DataFrame({"step": [5], "id1": [1], "id2": [2], "x": [100.0], "y": [100.0],
+                         "nx": [0.0], "ny": [1.0], "mode": ["shear"]})
+    return pd.concat([a, b, lone], ignore_index=True)
+
+
+def test_two_lines_give_two_traces_with_their_angles(two_lines):
+    labels, tab = fracture_traces(two_lines, mean_radius=0.5, layer_angle_deg=0.0)
+    assert len(np.unique(labels)) == 3  # two lines + the lone event
+    assert len(tab) == 2  # the lone event is below min_events
+    tab = tab.sort_values("n_events").reset_index(drop=True)
+    a, b = tab.iloc[0], tab.iloc[1]  # 30 and 40 events
+    assert a["n_events"] == 30 and b["n_events"] == 40
+    assert a["orientation_deg"] == pytest.approx(80.0, abs=1.0)
+    assert b["orientation_deg"] == pytest.approx(30.0, abs=1.0)
+    assert a["angle_to_layer_deg"] == pytest.approx(80.0, abs=1.0)
+    assert a["angle_to_sigma1_deg"] == pytest.approx(10.0, abs=1.0)
+    assert b["angle_to_sigma1_deg"] == pytest.approx(60.0, abs=1.0)
+    assert a["length"] == pytest.approx(29 * 0.5, abs=0.3)
+    assert b["length"] == pytest.approx(39 * 0.5, abs=0.3)
+    assert a["mode"] == "tensile" and b["mode"] == "hybrid"
+    assert b["frac_tensile"] == pytest.approx(0.5)
+    # event-weighted mean angle to the layer
+    assert mean_angle(tab) == pytest.approx((30 * 80 + 40 * 30) / 70, abs=1.0)
+
+
+def test_angles_relative_to_a_dipping_layer_and_wrap():
+    ev = line_events(0.0, 0.0, 80.0, 20, 0.5)
+    _, tab = fracture_traces(ev, 0.5, layer_angle_deg=-10.0)
+    assert tab["angle_to_layer_deg"].iloc[0] == pytest.approx(90.0, abs=1e-6)
+    ev = line_events(0.0, 0.0, 175.0, 20, 0.5)
+    _, tab = fracture_traces(ev, 0.5, layer_angle_deg=5.0, sigma1_angle_deg=90.0)
+    assert tab["orientation_deg"].iloc[0] == pytest.approx(175.0, abs=1e-6)
+    assert tab["angle_to_layer_deg"].iloc[0] == pytest.approx(10.0, abs=1e-6)
+    assert tab["angle_to_layer_signed_deg"].iloc[0] == pytest.approx(-10.0, abs=1e-6)
+    assert tab["angle_to_sigma1_deg"].iloc[0] == pytest.approx(85.0, abs=1e-6)
+    # a trace normal to a horizontal layer crosses it over its whole length
+    ev = line_events(0.0, 0.0, 90.0, 11, 0.5)
+    _, tab = fracture_traces(ev, 0.5)
+    assert tab["extent_across_layer"].iloc[0] == pytest.approx(5.0)
+
+
+def test_link_distance_and_step_window():
+    a = line_events(0.0, 0.0, 0.0, 10, 1.0, step=100)
+    b = line_events(10.0, 0.0, 0.0, 10, 1.0, step=900)  # continues the line, later
+    ev = pd.concat([a, b], ignore_index=True)
+    assert len(np.unique(cluster_events(ev, 1.25))) == 1
+    assert len(np.unique(cluster_events(ev, 0.9))) == 20  # below the spacing: all apart
+    lab = cluster_events(ev, 1.25, step_window=500)
+    assert len(np.unique(lab)) == 2
+    assert (lab[:10] == lab[0]).all() and (lab[10:] == lab[10]).all()
+
+
+def test_mode_thresholds_and_empty():
+    assert classify_mode(1.0) == "tensile" and classify_mode(0.75) == "tensile"
+    assert classify_mode(0.0) == "shear" and classify_mode(0.25) == "shear"
+    assert classify_mode(0.5) == "hybrid"
+    empty = line_events(0, 0, 0, 0, 1.0)
+    labels, tab = fracture_traces(empty, 0.5)
+    assert len(labels) == 0 and len(tab) == 0
+    assert np.isnan(mean_angle(tab))
