@@ -123,22 +123,50 @@ MATRIX_BIT = 0b10
 
 
 def critical_dt(O, ids=None) -> float:
-    """Critical time step estimate from YADE's current interactions: min over discs of
-    sqrt(m / sum of its contacts' kn) (a disc on its springs; for symplectic Euler the stability
-    limit is 2 / omega = 2 sqrt(m / k), so this keeps a factor-2 margin)."""
-    import numpy as np
+    """Critical time step estimate from YADE's current interactions (conservative).
 
-    ksum = {}
+    Per disc: translation sqrt(m / sum(kn + ks)) and rotation about z sqrt(I / sum(kr + ks r^2))
+    over its contacts/bonds; the minimum over discs. For symplectic Euler one spring is stable
+    for dt < 2 sqrt(m / k) and a disc on many springs (Gershgorin bound) for
+    dt < sqrt(2 m / sum k), so this estimate keeps a margin of at least sqrt(2).
+    Note: ESyS-like un-scaled bending stiffness (kr = pi E) makes small discs' rotation the
+    limiting mode (~0.02 model time for r = 0.2, E = 1)."""
+    kt, kr = {}, {}
     for i in O.interactions:
         ph = i.phys
         if ph is None or not i.isReal or not hasattr(ph, "kn"):
             continue
+        ks = getattr(ph, "ks", 0.0)
+        krr = getattr(ph, "kr", 0.0) if getattr(ph, "momentRotationLaw", False) else 0.0
         for b in (i.id1, i.id2):
-            ksum[b] = ksum.get(b, 0.0) + ph.kn
-    ids = list(ksum) if ids is None else ids
-    dts = [math.sqrt(O.bodies[b].state.mass / ksum[b]) for b in ids
-           if ksum.get(b, 0) > 0 and O.bodies[b].state.mass > 0]
-    return float(np.min(dts)) if dts else float("inf")
+            kt[b] = kt.get(b, 0.0) + ph.kn + ks
+            sh = O.bodies[b].shape
+            r = sh.radius if hasattr(sh, "radius") else 0.0
+            kr[b] = kr.get(b, 0.0) + krr + ks * r * r
+    ids = list(kt) if ids is None else ids
+    dt = float("inf")
+    for b in ids:
+        st = O.bodies[b].state
+        if st.mass <= 0 or not O.bodies[b].dynamic:
+            continue
+        if kt.get(b, 0.0) > 0:
+            dt = min(dt, math.sqrt(st.mass / kt[b]))
+        if kr.get(b, 0.0) > 0 and st.inertia[2] > 0:
+            dt = min(dt, math.sqrt(st.inertia[2] / kr[b]))
+    return dt
+
+
+def check_time_step(O, hooks=()) -> float:
+    """Refuse (ValueError) a time step above the critical estimate of YADE's interactions and
+    of the hooks' own pair forces; returns the critical estimate."""
+    crit = critical_dt(O)
+    for h in hooks:
+        if hasattr(h, "critical_dt"):
+            crit = min(crit, h.critical_dt(O))
+    if O.dt > crit:
+        raise ValueError(f"time step {O.dt:.4g} exceeds the critical step estimate {crit:.4g} "
+                         f"(ratio {O.dt / crit:.2f}): lower run.dt_factor")
+    return crit
 
 
 class _BulkState:
@@ -202,6 +230,35 @@ class ViscousMatrixHook:
     def rebind(self, O) -> None:
         self.bulk.rebind(O)
         self.setPermF = O.forces.setPermF
+
+    def critical_dt(self, O) -> float:
+        """sqrt(m / sum k/(r1+r2)) and the dashpot limit m / sum alpha (r1+r2)/d over pairs
+        within 1.05 x cutoff (r1+r2) of the current state (conservative, as
+        :func:`critical_dt`)."""
+        import numpy as np
+        from scipy.spatial import cKDTree
+
+        st = self.bulk.read()
+        pos = st[:, 0:2]
+        mass = np.array([O.bodies[i].state.mass for i in self.ids])
+        reach = 1.05 * self.cutoff * 2.0 * self.rad.max()
+        pairs = cKDTree(pos).query_pairs(reach, output_type="ndarray")
+        if len(pairs) == 0:
+            return float("inf")
+        s = self.rad[pairs[:, 0]] + self.rad[pairs[:, 1]]
+        d = np.linalg.norm(pos[pairs[:, 0]] - pos[pairs[:, 1]], axis=1)
+        near = d < 1.05 * self.cutoff * s
+        pairs, s, d = pairs[near], s[near], d[near]
+        f = np.where(self.double[pairs[:, 0]] & self.double[pairs[:, 1]], 2.0, 1.0)
+        k = np.zeros(len(self.ids))
+        c = np.zeros(len(self.ids))
+        for col in (0, 1):
+            np.add.at(k, pairs[:, col], f * self.k / s)
+            np.add.at(c, pairs[:, col], f * self.alpha * s / np.maximum(d, 1e-12))
+        ok = k > 0
+        dt_el = float(np.min(np.sqrt(mass[ok] / k[ok]))) if ok.any() else float("inf")
+        dt_visc = float(np.min(mass[ok] / c[ok])) if ok.any() else float("inf")
+        return min(dt_el, dt_visc)
 
     def forces(self):
         """Matrix forces (M, 2) from the current state (no write)."""

@@ -44,8 +44,8 @@ class Recorder:
         tags: np.ndarray,
         bonds: np.ndarray | None = None,
     ):
-        """``walls``: name -> (body id, normal axis, centre-to-inner-face offset); the recorded
-        ``<wall>_pos`` is the inner face, the surface the particles touch."""
+        """``walls``: name -> (body id, normal axis, centre-to-inner-face offset[, force wall]);
+        the recorded ``<wall>_pos`` is the inner face, the surface the particles touch."""
         from yade.wrapper import Subdomain
 
         self.O = O
@@ -128,10 +128,15 @@ class Recorder:
 
         O = self.O
         row = {"step": step, "time": O.time}
-        for name, (bid, axis, face) in self.walls.items():
+        for name, (bid, axis, face, *flags) in self.walls.items():
             row[f"{name}_pos"] = O.bodies[bid].state.pos[axis] + face
-            # contact force only: O.forces.f includes a force wall's own permanent force
-            row[f"{name}_force"] = O.forces.f(bid)[axis] - O.forces.permF(bid)[axis]
+            f = O.forces.f(bid)[axis]
+            if flags and flags[0]:
+                # a force wall (4th entry true): O.forces.f includes the wall's own permanent
+                # force; record the contact force only. (permF of a body that never had one
+                # segfaults in YADE 2023.02a, so only force walls are asked.)
+                f -= O.forces.permF(bid)[axis]
+            row[f"{name}_force"] = f
         row["kinetic_energy"] = utils.kineticEnergy()
         row["n_bonds"] = int(self.active.sum())
         row["n_broken"] = int(len(self.active) - self.active.sum())

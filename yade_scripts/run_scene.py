@@ -36,6 +36,10 @@ class Diverged(RuntimeError):
     """A guard fired: NaN, kinetic-energy blow-up or a particle outside the domain."""
 
 
+class Refused(ValueError):
+    """The scene is refused before it runs (e.g. a time step above the critical one)."""
+
+
 class BudgetExceeded(RuntimeError):
     """The run would exceed its step or wall-time budget."""
 
@@ -184,6 +188,13 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
             if step == 1:
                 materials.finish_bonding(O, info.get("bond_constants"))
                 rec.init_bonds()
+                # bonds exist only now: the stability check runs after the bonding step
+                try:
+                    crit = materials.check_time_step(O, hooks)
+                except ValueError as exc:
+                    raise Refused(str(exc)) from None
+                print(f"[run] dt = {O.dt:.4g}, critical estimate {crit:.4g} "
+                      f"({O.dt / crit:.2f} of it)", flush=True)
             if step % ev_every == 0:
                 rec.scan_bonds(step)
             if step % rec_every == 0 or step == target:
@@ -257,7 +268,8 @@ def main(argv=None) -> int:
     try:
         result = run(spec, a.packing, out, a.threads)
     except Exception as exc:  # noqa: BLE001 - every failure is reported with its cause
-        code = 3 if isinstance(exc, Diverged) else 4 if isinstance(exc, BudgetExceeded) else 1
+        code = (3 if isinstance(exc, Diverged) else 4 if isinstance(exc, BudgetExceeded)
+                else 2 if isinstance(exc, Refused) else 1)
         cause = f"{type(exc).__name__}: {exc}"
         print(f"[run] FAILED ({cause}); partial outputs kept in {out / 'work'}", flush=True)
         write_json(out / "FAILED.json", {**base, "status": "failed", "exit_code": code,

@@ -97,8 +97,8 @@ def build_viscous_pure_shear(spec, O, packing) -> dict:
     O.engines = mat.matrix_engines()
     O.dt = scene_dt(spec)
     return {
-        "walls": {"left": [left, 0, t], "right": [right, 0, -t], "bottom": [bottom, 1, t],
-                  "top": [top, 1, -t]},
+        "walls": {"left": [left, 0, t], "right": [right, 0, -t], "bottom": [bottom, 1, t, 1],
+                  "top": [top, 1, -t, 1]},
         "wall_half": t,
         "particle_ids": pids,
         "tags": [0] * len(pids),
