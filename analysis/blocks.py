@@ -27,7 +27,7 @@ import pandas as pd
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from analysis.geometry import principal_axis, unit
+from analysis.geometry import extent_along, principal_axis, unit
 
 BLOCK_COLUMNS = ["block", "n", "cx", "cy", "s_min", "s_max", "length", "thickness", "angle_deg"]
 
@@ -161,13 +161,30 @@ def neck_thickness(
     if spacing is None:
         spacing = 0.25 * float(lr.min()) if len(lr) else 1.0
     smax = blocks["s_max"].to_numpy()
+    s = np.asarray(lp, dtype=float)[:, :2] @ unit(layer_angle_deg)
     for k, g in enumerate(gaps):
         if g <= 0:
             continue
+        near = (s + lr > smax[k]) & (s - lr < smax[k] + g)
         nst = max(int(np.ceil(g / spacing)), 1)
         st = smax[k] + (np.arange(nst) + 0.5) * (g / nst)
-        out[k] = thickness_at(st, lp, lr, layer_angle_deg).min()
+        out[k] = thickness_at(st, lp[near], lr[near], layer_angle_deg).min()
     return out
+
+
+def thickness_profile(
+    pos: np.ndarray,
+    radius: np.ndarray,
+    layer_angle_deg: float = 0.0,
+    spacing: float = 1.0,
+    margin: float = 0.0,
+) -> tuple[np.ndarray, np.ndarray]:
+    """``(stations, thickness)`` along the layer (pass the layer particles), stations every
+    ``spacing`` from ``margin`` inside each end of the layer's extent (to skip the ends). Its
+    minimum over the stations is the ``min_thickness`` of ``analysis.structure``."""
+    lo, hi = extent_along(pos, layer_angle_deg, radius)
+    st = np.arange(lo + margin, hi - margin + 1e-12, spacing)
+    return st, thickness_at(st, pos, radius, layer_angle_deg)
 
 
 def first_fracture_strain(strain, counts, threshold: float = 1.0) -> float:

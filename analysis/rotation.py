@@ -53,18 +53,19 @@ def rigid_rotation_cw(pos0: np.ndarray, pos1: np.ndarray, weights=None) -> float
 def match_blocks(prev: list[np.ndarray], cur: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
     """For each current block (array of body ids), the index of the previous block sharing most
     ids (-1: none shared) and that overlap count."""
-    owner = {}
+    allids = [np.asarray(i, dtype=np.int64) for i in (*prev, *cur)]
+    top = max((int(a.max()) for a in allids if a.size), default=-1) + 1
+    owner = np.full(top, -1)
     for k, ids in enumerate(prev):
-        for i in np.asarray(ids).tolist():
-            owner[i] = k
+        owner[np.asarray(ids, dtype=np.int64)] = k
     best = np.full(len(cur), -1)
     over = np.zeros(len(cur), dtype=int)
     for k, ids in enumerate(cur):
-        hits = [owner[i] for i in np.asarray(ids).tolist() if i in owner]
-        if hits:
-            vals, cnt = np.unique(hits, return_counts=True)
-            j = int(np.argmax(cnt))
-            best[k], over[k] = int(vals[j]), int(cnt[j])
+        hits = owner[np.asarray(ids, dtype=np.int64)]
+        hits = hits[hits >= 0]
+        if hits.size:
+            cnt = np.bincount(hits)
+            best[k], over[k] = int(np.argmax(cnt)), int(cnt.max())
     return best, over
 
 
@@ -148,33 +149,29 @@ def fixed_set_rotation_series(
     intact layer). ``method="pca"``: clockwise angle of the set's principal axis from the
     initial dip; ``"rigid"``: least-squares rigid rotation since the first snapshot (clockwise
     positive, no mod-180 ambiguity). Columns ``step, block, n, rotation_deg``."""
-    first_pos: dict[int, np.ndarray] = {}
+    first: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # block -> (ids, positions)
     out = []
     for sn in snapshots:
         ids = np.asarray(sn["ids"])
         order = np.argsort(ids)
         for b, s in enumerate(id_sets):
             s = np.asarray(s)
-            k = np.searchsorted(ids[order], s)
-            k = np.clip(k, 0, len(ids) - 1)
+            k = np.clip(np.searchsorted(ids[order], s), 0, len(ids) - 1)
             ok = ids[order][k] == s
             rows = order[k[ok]]
             p = np.asarray(sn["pos"])[rows, :2]
             if method == "pca":
-                rot = clockwise_rotation(block_orientation(p, np.asarray(sn["radius"])[rows]),
-                                         layer_angle_deg)
+                ang = block_orientation(p, np.asarray(sn["radius"])[rows])
+                r = clockwise_rotation(ang, layer_angle_deg)
             elif method == "rigid":
-                key = b
-                if key not in first_pos:
-                    first_pos[key] = dict(zip(s[ok].tolist(), p, strict=True))
-                ref = first_pos[key]
-                both = [i for i, sid in enumerate(s[ok].tolist()) if sid in ref]
-                p0 = np.array([ref[s[ok][i]] for i in both])
-                rot = rigid_rotation_cw(p0, p[both]) if len(both) >= 2 else float("nan")
+                first.setdefault(b, (s[ok], p))
+                ids0, p0 = first[b]
+                _, i0, i1 = np.intersect1d(ids0, s[ok], return_indices=True)
+                r = rigid_rotation_cw(p0[i0], p[i1]) if len(i0) >= 2 else float("nan")
             else:
                 raise ValueError(f"unknown method {method!r}")
             out.append({"step": int(sn["step"]), "block": b, "n": int(ok.sum()),
-                        "rotation_deg": float(rot)})
+                        "rotation_deg": float(r)})
     return pd.DataFrame(out, columns=["step", "block", "n", "rotation_deg"])
 
 

@@ -120,3 +120,15 @@ def test_first_fracture_strain_and_count_series():
         snaps.append({"step": step, "ids": ids, "tag": tag, "bonds": bonds})
     ser = block_count_series(snaps, LAYER)
     assert ser["n_blocks"].tolist() == [1, 2, 3]
+
+
+def test_thickness_profile_of_a_pinched_layer():
+    from analysis.blocks import thickness_profile
+
+    ids, pos, rad, tag, bonds = layer_chain(cuts=(100, 101), shifts=(0.0, 0.0, 0.0))
+    keep = ~((tag == LAYER) & (np.abs(pos[:, 0] - 15.0) < 0.1) & (pos[:, 1] > 0.5))
+    m = keep & (tag == LAYER)  # column x = 15 keeps only its lowest disc
+    st, th = thickness_profile(pos[m], rad[m], 0.0, spacing=0.5, margin=1.0)
+    assert st[0] == pytest.approx(0.5) and st[-1] == pytest.approx(28.5)
+    assert th.min() == pytest.approx(1.0) and th.max() == pytest.approx(3.0)
+    assert st[np.argmin(th)] == pytest.approx(15.0)

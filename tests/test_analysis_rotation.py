@@ -112,3 +112,11 @@ def test_sign_consistency():
     t = sign_consistency([5.0, 0.1, -0.2], tol=0.5)
     assert t["n"] == 1 and t["fraction"] == 1.0
     assert np.isnan(sign_consistency([])["fraction"])
+
+
+def test_match_blocks_overlap_counts():
+    from analysis.rotation import match_blocks
+
+    best, over = match_blocks([np.array([1, 2, 3]), np.array([7, 8])],
+                              [np.array([8, 9]), np.array([2, 3, 7]), np.array([40])])
+    assert best.tolist() == [1, 0, -1] and over.tolist() == [1, 2, 0]
