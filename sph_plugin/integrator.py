@@ -48,7 +48,8 @@ class Solver:
     Main methods: ``run(t_end)``, ``step()``, ``plan(t_end)``, ``evaluate()`` (rates of the
     current state), and for couplings ``set_nonfluid_motion(idx, x, v)`` and
     ``nonfluid_forces(idx)``. Attributes after a step: ``time`` [s], ``step_count``,
-    ``last_dt`` [s], ``last_criterion`` (which limit set dt).
+    ``last_dt`` [s], ``controller_dt`` [s] (before the cut to land on t_end),
+    ``last_criterion`` (which limit set dt).
     """
 
     def __init__(self, state: ParticleState, config: SPHConfig):
@@ -97,7 +98,8 @@ class Solver:
         self.counters = np.zeros(4, dtype=np.int64)
         self.time = 0.0
         self.step_count = 0
-        self.last_dt = math.nan
+        self.last_dt = math.nan  # last step taken [s]
+        self.controller_dt = math.nan  # last step the controller chose, before the t_end cut [s]
         self.last_criterion = ""
         tc, g = cfg.timestep, cfg.guards
         self.params = sp.Params(
@@ -202,7 +204,7 @@ class Solver:
         """Run the numba step loop; handles array growth and guards. Returns steps taken."""
         taken = 0
         while True:
-            status, steps, t, dt, crit, i, value = sp.run_steps(
+            status, steps, t, dt, dt_ctrl, crit, i, value = sp.run_steps(
                 self.arrays, self.params, self.time, t_end, max_steps - taken
             )
             taken += steps
@@ -210,6 +212,7 @@ class Solver:
             self.time = t
             if steps:
                 self.last_dt, self.last_criterion = dt, CRITERIA[crit]
+                self.controller_dt = dt_ctrl
             if status == sp.OK:
                 return taken
             if status in (sp.GROW_CANDIDATES, sp.GROW_NEIGHBOURS):

@@ -176,12 +176,14 @@ def _restore(a):
 def run_steps(a, p, t, t_end, max_steps):
     """Advance from time t [s] towards t_end [s] by at most max_steps predictor-corrector steps.
 
-    Returns (status, steps taken, new time [s], last dt [s], criterion code, particle, value);
-    particle/value describe a fired guard (status >= GUARD).
+    Returns (status, steps taken, new time [s], last dt taken [s], last controller dt [s] (before
+    the cut to land on t_end), criterion code, particle, value); particle/value describe a
+    fired guard (status >= GUARD).
     """
     eps = 1e-12 * max(abs(t_end), 1.0)
     nonfluid_density = not p.extrapolate
     dt = 0.0
+    dt_ctrl = 0.0
     crit = CFL
     steps = 0
     for _ in range(max_steps):
@@ -189,10 +191,11 @@ def run_steps(a, p, t, t_end, max_steps):
             break
         st = evaluate(a, p)
         if st != OK:
-            return st, steps, t, dt, crit, -1, 0.0
+            return st, steps, t, dt, dt_ctrl, crit, -1, 0.0
         cmax, vmax, numax, amax = step_extremes(a.kind, a.v, a.c, a.rho, a.mu, a.acc)
         dt, crit = choose_dt(p.h, cmax, vmax, numax, amax, p.cfl, p.viscous, p.force,
                              p.factor, p.dt_max)
+        dt_ctrl = dt
         if t_end - t < dt:
             dt = t_end - t
         _save(a.x, a.v, a.rho, a.x0, a.v0, a.rho0)
@@ -202,7 +205,7 @@ def run_steps(a, p, t, t_end, max_steps):
         st = evaluate(a, p)
         if st != OK:
             _restore(a)
-            return st, steps, t, dt, crit, -1, 0.0
+            return st, steps, t, dt, dt_ctrl, crit, -1, 0.0
         _advance(a.kind, a.x, a.v, a.rho, a.x0, a.v0, a.rho0, a.xdot, a.acc, a.drho, dt,
                  nonfluid_density)
         _wrap_periodic(a.x, a.lo, a.box, a.periodic)
@@ -214,8 +217,8 @@ def run_steps(a, p, t, t_end, max_steps):
                                         p.margin, p.rho0, p.band, a.p, p.p_neg,
                                         p.max_neg_frac)
         if code != gd.OK:
-            return GUARD + code, steps, t, dt, crit, i, value
-    return OK, steps, t, dt, crit, -1, 0.0
+            return GUARD + code, steps, t, dt, dt_ctrl, crit, i, value
+    return OK, steps, t, dt, dt_ctrl, crit, -1, 0.0
 
 
 @nb.njit(parallel=True, cache=True)
