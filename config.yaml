@@ -75,3 +75,55 @@ scenes:
       r2.0e-4.s3: {seed: 3, loading: {strain_rate: 2.0e-4}}
       r4.0e-4.s3: {seed: 3, loading: {strain_rate: 4.0e-4}}
       r8.0e-4.s3: {seed: 3, loading: {strain_rate: 8.0e-4}}
+
+  # Issue 4 calibration: bonded BrittleBeam-analogue material. Uniaxial tension (rows bonded to
+  # the walls) -> tensile strength, Young's modulus; biaxial compression at several confining
+  # stresses -> peak sigma_1 vs sigma_3 -> Mohr-Coulomb cohesion and friction angle (thesis:
+  # phi = 24 +/- 0.8 deg, macro cohesion = 0.28 x micro cohesion, tensile strength ~ cohesion).
+  bonded_calibration_tension:
+    family: bonded_tension
+    base: &bonded_base
+      seed: 1
+      packing: {width: 20.0, height: 40.0, r_min: 0.2, r_max: 1.0}
+      material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.01, tan_phi: 0.6,
+                 bond_detection_factor: 1.05, bond_model: brittle_beam, rot_damping: 0.01}
+      loading: {strain_rate: 1.0e-4, t0: 0, t1: 1000, confining_stress: 0.0, wall_mass: 10.0}
+      run: {steps: 20000, dt_factor: 0.5, newton_damping: 0.2, record_every: 50,
+            events_every: 50, snapshot_every: 0, vtk_every: 0, checkpoint_every: 0,
+            keep_checkpoints: 1, progress_seconds: 30, max_steps: 2000000, max_wall_s: 86400}
+      guards: {max_speed: 1.0}
+    presets:
+      smoke:
+        packing: {width: 10.0, height: 20.0}
+        run: {record_every: 25, events_every: 25, progress_seconds: 5}
+      quick: {}
+      paper:
+        packing: {width: 40.0, height: 80.0}
+        loading: {strain_rate: 5.0e-5}
+        run: {steps: 40000}
+    variants:
+      c0.01: {}
+  bonded_calibration_biaxial:
+    family: bonded_biaxial
+    base:
+      <<: *bonded_base
+      loading: {strain_rate: 1.0e-4, t0: 1000, t1: 2000, confining_stress: 0.0, wall_mass: 10.0}
+      run: {steps: 30000, dt_factor: 0.5, newton_damping: 0.2, record_every: 50,
+            events_every: 50, snapshot_every: 0, vtk_every: 0, checkpoint_every: 0,
+            keep_checkpoints: 1, progress_seconds: 30, max_steps: 2000000, max_wall_s: 86400}
+    presets:
+      smoke:
+        packing: {width: 10.0, height: 20.0}
+        loading: {strain_rate: 2.0e-4}
+        run: {steps: 40000, record_every: 25, events_every: 25, progress_seconds: 5}
+      quick:
+        run: {steps: 70000}
+      paper:
+        packing: {width: 40.0, height: 80.0}
+        loading: {strain_rate: 5.0e-5}
+        run: {steps: 140000}
+    variants:
+      s0: {loading: {confining_stress: 0.0}}
+      s0.005: {loading: {confining_stress: 0.005}}
+      s0.01: {loading: {confining_stress: 0.01}}
+      s0.02: {loading: {confining_stress: 0.02}}

@@ -88,3 +88,15 @@ def test_brittle_beam_constants_and_tensile_strength():
     assert r["broke_at"] is not None
     assert abs(r["fmax"] - fn_max) <= step_force + 1e-12
     assert math.isclose(r["fmax"], fn_max, rel_tol=2e-3)
+
+
+@pytest.mark.yade
+def test_time_step_above_critical_is_refused(small_packing, tmp_path):
+    from conftest import run_scene, small_spec
+
+    spec = small_spec(steps=50, dt_factor=1.0)  # 1.0 x P-wave step ~ 1.9 x the estimate
+    r = run_scene(spec, small_packing, tmp_path / "run")
+    assert r.returncode == 2, r.stdout[-2000:]
+    failed = json.loads((tmp_path / "run" / "FAILED.json").read_text())
+    assert "exceeds the critical step" in failed["cause"]
+    assert not (tmp_path / "run" / "meta.json").exists()

@@ -42,6 +42,7 @@ REQUIRED = {
 # families whose scenes need other keys than the bonded-compression ones above
 _RUN_GUARDS = {"run": REQUIRED["run"], "guards": REQUIRED["guards"]}
 REQUIRED_BY_FAMILY = {
+    "bonded_biaxial": {**REQUIRED, "loading": REQUIRED["loading"] + ["confining_stress"]},
     "viscous_pure_shear": {
         "packing": REQUIRED["packing"],
         "material": ["young", "density", "stiffness", "viscosity"],

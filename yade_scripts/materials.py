@@ -156,6 +156,33 @@ def critical_dt(O, ids=None) -> float:
     return dt
 
 
+def bond_pairs(pos, rad, detection_factor: float):
+    """Pairs YADE bonds at the first step: centre distance < detection_factor (r1 + r2)."""
+    import numpy as np
+    from scipy.spatial import cKDTree
+
+    pairs = cKDTree(pos).query_pairs(detection_factor * 2.0 * rad.max(), output_type="ndarray")
+    d = np.linalg.norm(pos[pairs[:, 0]] - pos[pairs[:, 1]], axis=1)
+    return pairs[d < detection_factor * (rad[pairs[:, 0]] + rad[pairs[:, 1]])]
+
+
+def brittle_beam_critical_dt(pos, rad, density: float, young: float, poisson: float,
+                             detection_factor: float) -> float:
+    """:func:`critical_dt` predicted from the packing before the run, for BrittleBeam bonds
+    (kn = kr = pi E, ks = pi G) on the pairs :func:`bond_pairs` finds."""
+    import numpy as np
+
+    pairs = bond_pairs(pos, rad, detection_factor)
+    z = np.bincount(pairs.ravel(), minlength=len(rad)).astype(float)
+    kn, ks = math.pi * young, math.pi * young / (2.0 * (1.0 + poisson))
+    m = math.pi * rad**2 * density
+    inertia = 0.5 * m * rad**2
+    ok = z > 0
+    dt_t = np.sqrt(m[ok] / (z[ok] * (kn + ks)))
+    dt_r = np.sqrt(inertia[ok] / (z[ok] * (kn + ks * rad[ok] ** 2)))
+    return float(min(dt_t.min(), dt_r.min())) if ok.any() else float("inf")
+
+
 def check_time_step(O, hooks=()) -> float:
     """Refuse (ValueError) a time step above the critical estimate of YADE's interactions and
     of the hooks' own pair forces; returns the critical estimate."""

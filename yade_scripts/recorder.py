@@ -43,6 +43,7 @@ class Recorder:
         particle_ids: list[int],
         tags: np.ndarray,
         bonds: np.ndarray | None = None,
+        rows: dict | None = None,
     ):
         """``walls``: name -> (body id, normal axis, centre-to-inner-face offset[, force wall]);
         the recorded ``<wall>_pos`` is the inner face, the surface the particles touch."""
@@ -65,6 +66,9 @@ class Recorder:
         self.ts_cols = ["step", "time"]
         for name in walls:
             self.ts_cols += [f"{name}_pos", f"{name}_force"]
+        self.rows = {k: [int(i) for i in v] for k, v in (rows or {}).items()}
+        for name in self.rows:
+            self.ts_cols += [f"{name}_fx", f"{name}_fy"]
         self.ts_cols += ["kinetic_energy", "n_bonds", "n_broken"]
         self.ev_cols = ["step", "id1", "id2", "x", "y", "nx", "ny", "mode"]
 
@@ -137,6 +141,13 @@ class Recorder:
                 # segfaults in YADE 2023.02a, so only force walls are asked.)
                 f -= O.forces.permF(bid)[axis]
             row[f"{name}_force"] = f
+        for name, ids in self.rows.items():  # boundary rows: sum of their contact forces
+            fx = fy = 0.0
+            for i in ids:
+                f = O.forces.f(i)
+                fx += f[0]
+                fy += f[1]
+            row[f"{name}_fx"], row[f"{name}_fy"] = fx, fy
         row["kinetic_energy"] = utils.kineticEnergy()
         row["n_bonds"] = int(self.active.sum())
         row["n_broken"] = int(len(self.active) - self.active.sum())

@@ -162,7 +162,8 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
     hooks = make_hooks(spec, info, O) if make_hooks else []
     rec = Recorder(O, out, {k: tuple(v) for k, v in info["walls"].items()}, info["particle_ids"],
                    np.array(info["tags"]),
-                   np.array(side["bonds"]).reshape(-1, 2) if side else None)
+                   np.array(side["bonds"]).reshape(-1, 2) if side else None,
+                   rows=info.get("rows"))
     if side:
         rec.active[:] = np.array(side["active"], dtype=bool)
     rec.open(resume_step)

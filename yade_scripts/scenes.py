@@ -130,7 +130,107 @@ def hooks_viscous_pure_shear(spec, info, O) -> list:
                                   m.get("cutoff", 1.0), dash_half=m.get("dash_half", False))]
 
 
+def _bonded_setup(spec, O, packing):
+    """Bonded discs (BrittleBeam constants if material.bond_model is brittle_beam), the wall
+    material and the time step: dt_factor x the critical estimate predicted from the packing
+    (brittle_beam) or x YADE's P-wave step (yade_scaled)."""
+    from yade import utils
+
+    m = spec["material"]
+    bmat = mat.bonded_material(O, m["young"], m["poisson"], m["density"], m["cohesion"],
+                               m["tan_phi"])
+    wmat = mat.wall_material(O, m["young"])
+    pids = _particles(O, packing, bmat, m["density"])
+    O.engines = mat.bonded_engines(m["bond_detection_factor"], spec["run"]["newton_damping"])
+    beam = m.get("bond_model", "yade_scaled") == "brittle_beam"
+    if beam:
+        crit = mat.brittle_beam_critical_dt(packing["pos"], packing["radius"], m["density"],
+                                            m["young"], m["poisson"], m["bond_detection_factor"])
+        O.dt = spec["run"]["dt_factor"] * crit
+    else:
+        O.dt = spec["run"]["dt_factor"] * utils.PWaveTimeStep()
+    consts = ({"young": m["young"], "poisson": m["poisson"], "cohesion": m["cohesion"],
+               "tan_phi": m["tan_phi"]} if beam else None)
+    return pids, wmat, consts
+
+
+def build_bonded_biaxial(spec, O, packing) -> dict:
+    """Bonded sample: bottom wall fixed, top wall displacement-controlled (shortening at
+    strain_rate after the t0..t1 ramp), left/right walls force-controlled with
+    confining_stress x current height (ramped over the first t0 steps). confining_stress = 0
+    is uniaxial compression."""
+    w, h = spec["packing"]["width"], spec["packing"]["height"]
+    pids, wmat, consts = _bonded_setup(spec, O, packing)
+    rmax = float(np.max(packing["radius"]))
+    t = rmax
+    wm = spec["loading"].get("wall_mass", 10.0)
+    bottom = ctl.make_wall(O, (0.5 * w, -t, 0), (1.5 * w, t, 4 * rmax), wmat, False, 1)
+    top = ctl.make_wall(O, (0.5 * w, h + t, 0), (1.5 * w, t, 4 * rmax), wmat, False, 1)
+    left = ctl.make_wall(O, (-t, 0.5 * h, 0), (t, h, 4 * rmax), wmat, True, 0, mass=wm)
+    right = ctl.make_wall(O, (w + t, 0.5 * h, 0), (t, h, 4 * rmax), wmat, True, 0, mass=wm)
+    return {
+        "walls": {"bottom": [bottom, 1, t], "top": [top, 1, -t], "left": [left, 0, t, 1],
+                  "right": [right, 0, -t, 1]},
+        "wall_half": t, "particle_ids": pids, "tags": [0] * len(pids), "height0": h,
+        "width": w, "bond_constants": consts, "domain": [-w, 2 * w, -h, 2 * h],
+    }
+
+
+def attach_bonded_biaxial(spec, info) -> list:
+    ld = spec["loading"]
+    wl = info["walls"]
+    v = -ld["strain_rate"] * info["height0"]
+    lids = (wl["bottom"][0], wl["top"][0])
+    t = info["wall_half"]
+    ctrls = [ctl.DisplacementWall("top", wl["top"][0], 1, v, ld["t0"], ld["t1"])]
+    for name, sign in (("left", 1.0), ("right", -1.0)):
+        ctrls.append(ctl.ForceWall(name, wl[name][0], 0, sign, 0.0, ld["confining_stress"],
+                                   ld["t0"], lids, 1, 2 * t))
+    return ctrls
+
+
+def build_bonded_tension(spec, O, packing) -> dict:
+    """Bonded sample whose bottom and top rows (centres within r_max of the edge) are bonded to
+    the bottom (fixed) and top (moving up at strain_rate x H0) walls: uniaxial tension. The
+    rows' reactions are recorded as ``<row>_fx/_fy``."""
+    w, h = spec["packing"]["width"], spec["packing"]["height"]
+    pids, wmat, consts = _bonded_setup(spec, O, packing)
+    rmax = float(np.max(packing["radius"]))
+    t = rmax
+    bottom = ctl.make_wall(O, (0.5 * w, -t, 0), (1.5 * w, t, 4 * rmax), wmat, False, 1)
+    top = ctl.make_wall(O, (0.5 * w, h + t, 0), (1.5 * w, t, 4 * rmax), wmat, False, 1)
+    y = packing["pos"][:, 1]
+    rows = {"bottom_row": [pids[i] for i in np.flatnonzero(y < rmax)],
+            "top_row": [pids[i] for i in np.flatnonzero(y > h - rmax)]}
+    return {
+        "walls": {"bottom": [bottom, 1, t], "top": [top, 1, -t]}, "rows": rows,
+        "particle_ids": pids, "tags": [0] * len(pids), "height0": h, "width": w,
+        "bond_constants": consts, "domain": [-w, 2 * w, -h, 3 * h],
+    }
+
+
+def attach_bonded_tension(spec, info) -> list:
+    from yade import O
+
+    ld = spec["loading"]
+    wl, rows = info["walls"], info["rows"]
+    v = ld["strain_rate"] * info["height0"]
+    ctrls = [ctl.DisplacementWall("top", wl["top"][0], 1, v, ld["t0"], ld["t1"]),
+             ctl.BoundRow("top_row", wl["top"][0], rows["top_row"], 1, "bonded"),
+             ctl.BoundRow("bottom_row", wl["bottom"][0], rows["bottom_row"], 1, "bonded")]
+    for c in ctrls[1:]:
+        c.setup(O)
+    return ctrls
+
+
+def hooks_bonded(spec, info, O) -> list:
+    g = spec["material"].get("rot_damping", 0.0)
+    return [mat.RotationalDamping(O, info["particle_ids"], g)] if g > 0 else []
+
+
 FAMILIES = {
+    "bonded_biaxial": (build_bonded_biaxial, attach_bonded_biaxial, hooks_bonded),
+    "bonded_tension": (build_bonded_tension, attach_bonded_tension, hooks_bonded),
     "viscous_pure_shear": (build_viscous_pure_shear, attach_viscous_pure_shear,
                            hooks_viscous_pure_shear),
     "bonded_compression": (build_bonded_compression, attach_bonded_compression),

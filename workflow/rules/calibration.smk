@@ -30,9 +30,30 @@ rule calibration_viscous:
         "../scripts/calibration_viscous.py"
 
 
+rule calibration_bonded:
+    input:
+        t_specs=_family_runs("bonded_tension", "spec.json"),
+        t_metas=_family_runs("bonded_tension", "meta.json"),
+        t_series=_family_runs("bonded_tension", "timeseries.csv"),
+        b_specs=_family_runs("bonded_biaxial", "spec.json"),
+        b_metas=_family_runs("bonded_biaxial", "meta.json"),
+        b_series=_family_runs("bonded_biaxial", "timeseries.csv"),
+    output:
+        runs="results/calibration/bonded_runs.csv",
+        rows="results/calibration/parts/bonded.csv",
+        figure="results/calibration/fig_bonded_calibration.png",
+    log:
+        "results/calibration/bonded.log",
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/calibration_bonded.py"
+
+
 rule calibration_table:
     input:
-        parts=["results/calibration/parts/viscous.csv"],
+        parts=["results/calibration/parts/viscous.csv", "results/calibration/parts/bonded.csv"],
     output:
         "results/calibration/materials.csv",
     log:

@@ -31,7 +31,7 @@ $defs:
     properties:
       family:
         description: how the scene is built (yade_scripts/scenes.py FAMILIES)
-        enum: [bonded_compression, viscous_pure_shear]
+        enum: [bonded_compression, viscous_pure_shear, bonded_biaxial, bonded_tension]
       figure: {type: string, pattern: "^[A-Za-z0-9_]+$"}
       base: {$ref: "#/$defs/sceneParams"}
       presets:

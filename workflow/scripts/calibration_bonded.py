@@ -1,0 +1,68 @@
+"""Snakemake script: bonded tension + biaxial runs -> per-run peaks, calibration rows, figure."""
+
+import json
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from analysis.bonded import (  # noqa: E402
+    biaxial_curve,
+    bonded_rows,
+    mohr_coulomb_fit,
+    peak,
+    tension_curve,
+)
+
+sm = snakemake  # noqa: F821 - injected by Snakemake
+sys.stderr = open(sm.log[0], "w")
+
+
+def load(specs, metas, series, kind):
+    out, curves = [], []
+    for sp, me, ts in zip(specs, metas, series, strict=True):
+        spec, meta = json.loads(open(sp).read()), json.loads(open(me).read())
+        ts = pd.read_csv(ts)
+        c = tension_curve(ts, spec["packing"]["width"]) if kind == "tension" else biaxial_curve(ts)
+        out.append({"scene": spec["scene"], "variant": spec["variant"], "kind": kind,
+                    "preset": spec["preset"], "seed": spec["seed"],
+                    "cohesion_micro": spec["material"]["cohesion"],
+                    "confining_stress": spec["loading"].get("confining_stress", 0.0),
+                    "n_particles": meta.get("n_particles"), "wall_s": meta.get("wall_s"),
+                    **peak(c)})
+        curves.append((out[-1], c))
+    return pd.DataFrame(out), curves
+
+
+tension, tcurves = load(sm.input.t_specs, sm.input.t_metas, sm.input.t_series, "tension")
+biaxial, bcurves = load(sm.input.b_specs, sm.input.b_metas, sm.input.b_series, "biaxial")
+pd.concat([tension, biaxial]).to_csv(sm.output.runs, index=False)
+rows = bonded_rows(tension, biaxial)
+rows.to_csv(sm.output.rows, index=False)
+
+fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.8))
+for r, c in tcurves:
+    a1.plot(c["strain"], -c["stress"], lw=0.8, label=f"tension, seed {r['seed']}")
+for r, c in bcurves:
+    a1.plot(c["strain"], c["stress"], lw=0.8, label=f"sigma_3 = {r['confining_stress']:g}")
+a1.set_xlabel("axial strain (compression +)")
+a1.set_ylabel("axial stress sigma_1 (compression +)")
+a1.legend(fontsize=6)
+f = mohr_coulomb_fit(biaxial["sigma_3_at_peak"], biaxial["peak_stress"])
+a2.plot(biaxial["sigma_3_at_peak"], biaxial["peak_stress"], "o", label="biaxial peaks")
+a2.plot(0 * tension["peak_stress"] - tension["peak_stress"], 0 * tension["peak_stress"], "s",
+        label="tension (sigma_3 = -T)")
+xs = np.linspace(0, biaxial["sigma_3_at_peak"].max() * 1.1, 10)
+a2.plot(xs, f["ucs"] + f["N"] * xs, lw=0.8,
+        label=f"MC: phi {f['phi_deg']:.1f} deg, c {f['cohesion']:.3g}")
+a2.set_xlabel("sigma_3 at peak")
+a2.set_ylabel("peak sigma_1")
+a2.legend(fontsize=6)
+fig.suptitle(f"bonded BrittleBeam analogue, micro C = {biaxial['cohesion_micro'].iloc[0]:g} "
+             f"({biaxial['preset'].iloc[0]} preset)", fontsize=9)
+fig.tight_layout()
+fig.savefig(sm.output.figure, dpi=150)
