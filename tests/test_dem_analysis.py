@@ -65,3 +65,36 @@ def test_calibration_rows_mean_and_std_over_seeds():
     assert mv["n_runs"] == 9 and mv["thesis_value"] == 4.03
     assert set(table.columns) >= {"material", "property", "value", "std", "n_runs",
                                   "thesis_value"}
+
+
+def test_mohr_coulomb_fit_recovers_envelope():
+    from analysis.bonded import mohr_coulomb_fit
+
+    phi, c = np.radians(24.0), 0.01
+    n = (1 + np.sin(phi)) / (1 - np.sin(phi))
+    s3 = np.array([0.0, 0.005, 0.01, 0.02])
+    s1 = 2 * c * np.sqrt(n) + n * s3
+    f = mohr_coulomb_fit(s3, s1)
+    assert f["phi_deg"] == pytest.approx(24.0, abs=1e-9)
+    assert f["cohesion"] == pytest.approx(0.01, rel=1e-9)
+    noisy = s1 + np.array([1e-4, -1e-4, 1e-4, -1e-4])
+    g = mohr_coulomb_fit(s3, noisy)
+    assert abs(g["phi_deg"] - 24.0) < 3 * g["phi_deg_std"] + 1e-9
+    assert g["phi_deg_std"] > 0 and g["cohesion_std"] > 0
+
+
+def test_bonded_curves_signs():
+    from analysis.bonded import biaxial_curve, peak, tension_curve
+
+    t = np.linspace(0, 1, 50)
+    h = 20 * (1 - 0.01 * t)
+    s1 = 0.05 * np.sin(np.pi * t)  # peak at t = 0.5
+    ts = pd.DataFrame({"step": np.arange(50), "time": t, "left_pos": 0.0, "right_pos": 10.0,
+                       "left_force": -0.01 * h, "right_force": 0.01 * h, "bottom_pos": 0.0,
+                       "top_pos": h, "bottom_force": -s1 * 10, "top_force": s1 * 10,
+                       "n_broken": 0, "top_row_fy": -s1 * 10, "bottom_row_fy": s1 * 10})
+    b = peak(biaxial_curve(ts))
+    assert b["peak_stress"] == pytest.approx(s1.max())
+    assert b["sigma_3_at_peak"] == pytest.approx(0.01)
+    tc = tension_curve(ts, 10.0)
+    assert tc["stress"].max() == pytest.approx(s1.max())
