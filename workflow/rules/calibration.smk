@@ -63,3 +63,22 @@ rule calibration_table:
 
         pd.concat([pd.read_csv(p) for p in input.parts]).to_csv(output[0], index=False)
         Path(log[0]).write_text(f"{len(input.parts)} parts\n")
+
+
+# Issue 4 item 6: our runner's overhead against bare YADE, 20k bonded particles, 1 and 2 threads
+# (not a timed test; numbers from a shared machine are indicative).
+rule dem_overhead:
+    output:
+        "results/benchmarks/dem_overhead.csv",
+    params:
+        script=ROOT / "yade_scripts/bench_overhead.py",
+        steps=300,
+    log:
+        "results/benchmarks/dem_overhead.log",
+    threads: 2
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    shell:
+        "rm -f {output}; for t in 1 2; do OMP_NUM_THREADS=$t {PY} {params.script} --threads $t"
+        " --steps {params.steps} --out {output} >> {log} 2>&1; done"
