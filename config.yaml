@@ -107,21 +107,21 @@ scenes:
     family: bonded_biaxial
     base:
       <<: *bonded_base
-      loading: {strain_rate: 1.0e-4, t0: 1000, t1: 2000, confining_stress: 0.0, wall_mass: 10.0}
-      run: {steps: 30000, dt_factor: 0.5, newton_damping: 0.2, record_every: 50,
+      # confined samples need ~10 % strain to reach their peak: 2e-4 (smooth curves at this rate)
+      loading: {strain_rate: 2.0e-4, t0: 1000, t1: 2000, confining_stress: 0.0, wall_mass: 10.0}
+      run: {steps: 80000, dt_factor: 0.5, newton_damping: 0.2, record_every: 50,
             events_every: 50, snapshot_every: 0, vtk_every: 0, checkpoint_every: 0,
             keep_checkpoints: 1, progress_seconds: 30, max_steps: 2000000, max_wall_s: 86400}
     presets:
       smoke:
         packing: {width: 10.0, height: 20.0}
-        loading: {strain_rate: 2.0e-4}
-        run: {steps: 40000, record_every: 25, events_every: 25, progress_seconds: 5}
+        run: {steps: 60000, record_every: 25, events_every: 25, progress_seconds: 5}
       quick:
-        run: {steps: 70000}
+        run: {steps: 80000}
       paper:
         packing: {width: 40.0, height: 80.0}
-        loading: {strain_rate: 5.0e-5}
-        run: {steps: 140000}
+        loading: {strain_rate: 1.0e-4}
+        run: {steps: 160000}
     variants:
       s0: {loading: {confining_stress: 0.0}}
       s0.005: {loading: {confining_stress: 0.005}}

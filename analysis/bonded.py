@@ -46,7 +46,10 @@ def biaxial_curve(ts: pd.DataFrame) -> pd.DataFrame:
 def peak(curve: pd.DataFrame) -> dict:
     """Peak stress (and sigma_3 there, if present), strain at peak, Young's modulus."""
     r = modulus_and_peak(curve)
-    i = int(np.argmax(curve["stress"].to_numpy()))
+    st = curve["stress"].to_numpy()
+    i = int(np.argmax(st))
+    # a peak counts only if the stress fell by 5 % after it (else the run ended too early)
+    r["peak_reached"] = bool(i < len(st) - 1 and st[-1] < 0.95 * st[i])
     if "sigma_3" in curve:
         # confinement at failure: mean over the 10 % of rows before the peak (wall inertia)
         lo = max(0, i - max(1, len(curve) // 10))
@@ -103,15 +106,21 @@ def bonded_rows(tension: pd.DataFrame, biaxial: pd.DataFrame) -> pd.DataFrame:
                      "n_runs": int(n_runs), "thesis_value": thesis, "n_seeds": len(vals),
                      "scene": scene, "wall_s_total": float(wall), "note": note})
 
+    failed = biaxial[biaxial["peak_reached"].astype(bool)]
+    excluded = len(biaxial) - len(failed)
     fits = {s: mohr_coulomb_fit(g["sigma_3_at_peak"], g["peak_stress"])
-            for s, g in biaxial.groupby("seed")}
+            for s, g in failed.groupby("seed") if len(g) >= 2}
+    if not fits:
+        nan = float("nan")
+        fits = {0: {"phi_deg": nan, "cohesion": nan, "ucs": nan}}
     bscene, bwall = biaxial["scene"].iloc[0], biaxial["wall_s"].sum()
-    add("friction_angle_deg", [f["phi_deg"] for f in fits.values()], len(biaxial),
-        THESIS_PHI_DEG, "MC fit of peak sigma_1 vs sigma_3; thesis +/- 0.8", bscene, bwall)
-    add("cohesion", [f["cohesion"] for f in fits.values()], len(biaxial),
+    ex = f"; {excluded} run(s) without a peak excluded" if excluded else ""
+    add("friction_angle_deg", [f["phi_deg"] for f in fits.values()], len(failed),
+        THESIS_PHI_DEG, "MC fit of peak sigma_1 vs sigma_3; thesis +/- 0.8" + ex, bscene, bwall)
+    add("cohesion", [f["cohesion"] for f in fits.values()], len(failed),
         THESIS_COHESION_RATIO * c_micro, "MC fit; thesis value = 0.28 x micro cohesion",
         bscene, bwall)
-    add("ucs", [f["ucs"] for f in fits.values()], len(biaxial), float("nan"),
+    add("ucs", [f["ucs"] for f in fits.values()], len(failed), float("nan"),
         "MC intercept (sigma_3 = 0)", bscene, bwall)
     unconf = biaxial[biaxial["confining_stress"] == 0]
     if len(unconf):

@@ -94,6 +94,7 @@ def test_bonded_curves_signs():
                        "top_pos": h, "bottom_force": -s1 * 10, "top_force": s1 * 10,
                        "n_broken": 0, "top_row_fy": -s1 * 10, "bottom_row_fy": s1 * 10})
     b = peak(biaxial_curve(ts))
+    assert b["peak_reached"]
     assert b["peak_stress"] == pytest.approx(s1.max())
     assert b["sigma_3_at_peak"] == pytest.approx(0.01)
     tc = tension_curve(ts, 10.0)

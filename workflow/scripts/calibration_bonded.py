@@ -52,8 +52,13 @@ for r, c in bcurves:
 a1.set_xlabel("axial strain (compression +)")
 a1.set_ylabel("axial stress sigma_1 (compression +)")
 a1.legend(fontsize=6)
-f = mohr_coulomb_fit(biaxial["sigma_3_at_peak"], biaxial["peak_stress"])
-a2.plot(biaxial["sigma_3_at_peak"], biaxial["peak_stress"], "o", label="biaxial peaks")
+ok = biaxial[biaxial["peak_reached"]]
+nan = float("nan")
+f = (mohr_coulomb_fit(ok["sigma_3_at_peak"], ok["peak_stress"]) if len(ok) >= 2
+     else {"phi_deg": nan, "cohesion": nan, "ucs": nan, "N": nan})
+a2.plot(ok["sigma_3_at_peak"], ok["peak_stress"], "o", label="biaxial peaks")
+no = biaxial[~biaxial["peak_reached"]]
+a2.plot(no["sigma_3_at_peak"], no["peak_stress"], "x", label="no peak (last value, excluded)")
 a2.plot(0 * tension["peak_stress"] - tension["peak_stress"], 0 * tension["peak_stress"], "s",
         label="tension (sigma_3 = -T)")
 xs = np.linspace(0, biaxial["sigma_3_at_peak"].max() * 1.1, 10)
