@@ -52,8 +52,68 @@ REQUIRED_BY_FAMILY = {
 }
 
 
+# chapter 6.3 (issue 5): SPH block in DEM boundary layers; no packing (the SPH lattice is built
+# by the family), steps follow from the SPH time step (sph_pure_shear_plan)
+REQUIRED_BY_FAMILY["sph_pure_shear"] = {
+    "block": ["width", "nx", "ny", "layers", "h_over_dx"],
+    "fluid": ["viscosity", "bulk_over_stress", "viscosity_model", "dt_factor"],
+    "loading": ["differential_stress", "mean_stress", "rate_factor", "ramp_strain",
+                "final_strain", "filter_steps"],
+    "run": [k for k in REQUIRED["run"] if k not in ("dt_factor", "newton_damping")],
+    "guards": REQUIRED["guards"],
+}
+# families whose step budget the runner checks itself (refusal with the estimated steps)
+RUNNER_CHECKS_STEPS = {"sph_pure_shear"}
+
+
 def required_keys(family: str) -> dict:
     return REQUIRED_BY_FAMILY.get(family, REQUIRED)
+
+
+def sph_pure_shear_plan(spec: dict) -> dict:
+    """Physical parameters, time step and step count of a chapter-6.3 pure-shear run (SI).
+
+    Block: nx x ny fluid particles on a triangular lattice (spacing dx = width / nx, row
+    distance dy = dx sqrt(3)/2), height ny dy. Expected rates (incompressible plane strain,
+    sigma_diff = 4 mu |d eps_yy/dt| = 2 mu d(eps_xx - eps_yy)/dt): rate_yy = sigma_diff/(4 mu).
+    Density: ``fluid.density`` [kg/m^3] if given (1000 = the thesis, no scaling), else density
+    (mass) scaling to the block Reynolds number ``fluid.reynolds`` = rho rate_yy W H / mu.
+    Sound speed from the bulk modulus K = bulk_over_stress x sigma_diff = rho c0^2 (density
+    varies by ~1/bulk_over_stress). dt = dt_factor x min(CFL 0.25 h/(c0 + u), viscous
+    0.125 h^2 rho/mu): the limits of sph_plugin.timestep (Morris 1997), checked against it by
+    the family. Steps: the ramp costs half its length, then final_strain of eps_xx - eps_yy at
+    2 rate_yy.
+    """
+    b, f, ld = spec["block"], spec["fluid"], spec["loading"]
+    width = float(b["width"])
+    dx = width / b["nx"]
+    dy = dx * math.sqrt(3.0) / 2.0
+    height = b["ny"] * dy
+    h = b["h_over_dx"] * dx
+    mu = float(f["viscosity"])
+    sd = float(ld["differential_stress"])
+    rate_yy = sd / (4.0 * mu)
+    if "density" in f:
+        rho = float(f["density"])
+        scaling = "none" if rho == 1000.0 else "fixed"
+    else:
+        rho = f["reynolds"] * mu / (rate_yy * width * height)
+        scaling = "reynolds"
+    bulk = f["bulk_over_stress"] * sd
+    c0 = math.sqrt(bulk / rho)
+    u = rate_yy * max(width, height)
+    lim = {"cfl": 0.25 * h / (c0 + u), "viscous": 0.125 * h * h * rho / mu}
+    crit = min(lim, key=lim.get)
+    dt = f["dt_factor"] * lim[crit]
+    t_end = (ld["final_strain"] + 0.5 * ld["ramp_strain"]) / (2.0 * rate_yy)
+    return {
+        "dx": dx, "dy": dy, "width": width, "height": height, "h": h, "rho": rho,
+        "scaling": scaling, "reynolds": rho * rate_yy * width * height / mu, "c0": c0,
+        "bulk_modulus": bulk, "rate_yy": rate_yy, "flow_speed": u, "dt": dt,
+        "dt_criterion": crit, "dt_limits": lim, "t_end": t_end,
+        "steps": int(math.ceil(t_end / dt)),
+        "ramp_steps": int(math.ceil(ld["ramp_strain"] / (2.0 * rate_yy) / dt)),
+    }
 
 
 def scene_dt(spec: dict) -> float:
@@ -68,6 +128,9 @@ def derive_steps(spec: dict) -> None:
     """With ``loading.final_strain``: run.steps = (t0 + t1)/2 + final_strain / (rate dt), the
     thesis's nt formula (the ramp costs half its length)."""
     ld = spec["loading"]
+    if "block" in spec and "fluid" in spec:
+        spec["run"]["steps"] = sph_pure_shear_plan(spec)["steps"]
+        return
     if "final_strain" in ld:
         dt = scene_dt(spec)
         spec["run"]["steps"] = int(math.ceil(0.5 * (ld["t0"] + ld["t1"])
@@ -120,7 +183,12 @@ def validate_config(config: dict) -> None:
             )
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
-    for name in config["scenes"]:
+    for name, sc in config["scenes"].items():
+        for preset, names in sc.get("preset_variants", {}).items():
+            unknown = [v for v in names if v not in sc["variants"]]
+            if unknown:
+                raise ConfigError(f"scenes.{name}.preset_variants.{preset}: unknown variants "
+                                  f"{unknown}")
         for variant in config["scenes"][name]["variants"]:
             for preset in ("smoke", "quick", "paper"):
                 resolve(config, name, variant, preset)
@@ -154,6 +222,8 @@ def resolve(config: dict, scene: str, variant: str, preset: str | None = None) -
             if k not in spec.get(block, {}):
                 raise ConfigError(f"{where}: missing key {block}.{k}")
     derive_steps(spec)
+    if "packing" not in required_keys(sc["family"]):
+        return _finish(spec, scene, variant, preset, sc["family"], None, where)
     p = spec["packing"]
     if p["r_min"] > p["r_max"]:
         raise ConfigError(
@@ -182,23 +252,35 @@ def resolve(config: dict, scene: str, variant: str, preset: str | None = None) -
     ld = spec["loading"]
     if ld["t1"] < ld["t0"]:
         raise ConfigError(f"{where}: loading.t1 = {ld['t1']} must be >= loading.t0 = {ld['t0']}")
-    if spec["run"]["steps"] > spec["run"]["max_steps"]:
+    return _finish(spec, scene, variant, preset, sc["family"],
+                   packing_id(p, int(spec.get("seed", 1))), where)
+
+
+def _finish(spec, scene, variant, preset, family, pid, where) -> dict:
+    if family not in RUNNER_CHECKS_STEPS and spec["run"]["steps"] > spec["run"]["max_steps"]:
         raise ConfigError(
             f"{where}: run.steps = {spec['run']['steps']} exceeds "
             f"run.max_steps = {spec['run']['max_steps']}"
         )
-    seed = int(spec.get("seed", 1))
     spec.update(
         {
             "scene": scene,
             "variant": variant,
             "preset": preset,
-            "family": sc["family"],
-            "seed": seed,
-            "packing_id": packing_id(p, seed),
+            "family": family,
+            "seed": int(spec.get("seed", 1)),
+            "packing_id": pid,
         }
     )
     return spec
+
+
+def preset_variants(config: dict, scene: str, preset: str) -> list[str]:
+    """The variants a preset runs: ``preset_variants[preset]`` of the scene if listed, else all
+    (in config order)."""
+    sc = config["scenes"][scene]
+    names = sc.get("preset_variants", {}).get(preset)
+    return list(sc["variants"]) if names is None else list(names)
 
 
 def setup_environment(root: Path) -> None:

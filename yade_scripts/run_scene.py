@@ -126,6 +126,9 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
     # optional third element: per-step Python hooks (e.g. the viscous matrix forces), built after
     # the scene exists or is loaded; families without it run no per-step Python beyond controllers
     make_hooks = family[2] if len(family) > 2 else None
+    # optional fourth element: a stepper factory (coupled scenes): its step() replaces O.step(),
+    # its numpy state is checkpointed next to O.save (save/load of an .npz), meta() -> meta.json
+    make_stepper = family[3] if len(family) > 3 else None
     r = spec["run"]
     target = int(r["steps"])
     work = out / "work"
@@ -145,7 +148,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
         resume_step = O.iter
         print(f"[run] resuming from {ck.name} at step {resume_step}", flush=True)
     else:
-        packing = dict(np.load(packing_path))
+        packing = dict(np.load(packing_path)) if packing_path else {}
         info = build(spec, O, packing)
         if r["vtk_every"]:
             from yade.wrapper import VTKRecorder
@@ -160,6 +163,9 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
         resume_step = None
     ctrls = attach(spec, info)
     hooks = make_hooks(spec, info, O) if make_hooks else []
+    stepper = make_stepper(spec, info, O) if make_stepper else None
+    if stepper is not None and ck is not None:
+        stepper.load(ck.with_name(ck.name.replace(".yade.gz", ".npz")), O)
     rec = Recorder(O, out, {k: tuple(v) for k, v in info["walls"].items()}, info["particle_ids"],
                    np.array(info["tags"]),
                    np.array(side["bonds"]).reshape(-1, 2) if side else None,
@@ -184,7 +190,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                 c.apply(O, step)
             for h in hooks:
                 h.apply(O, step)
-            O.step()
+            stepper.step() if stepper is not None else O.step()
             step = O.iter
             if step == 1:
                 materials.finish_bonding(O, info.get("bond_constants"))
@@ -207,11 +213,14 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                 rec.flush()
                 name = f"ckpt_{step:09d}"
                 O.save(str(ckdir / f"{name}.yade.gz"))
+                if stepper is not None:
+                    stepper.save(ckdir / f"{name}.npz")
                 write_json(ckdir / f"{name}.json", {
                     "step": step, "spec_hash": spec_hash(spec), "info": info,
                     "bonds": rec.bonds.tolist(), "active": rec.active.tolist(),
                 })
-                for old in sorted(ckdir.glob("ckpt_*"))[:-2 * r["keep_checkpoints"]]:
+                per_ck = 3 if stepper is not None else 2
+                for old in sorted(ckdir.glob("ckpt_*"))[:-per_ck * r["keep_checkpoints"]]:
                     old.unlink()
                 # continue from the file just written, exactly as a resumed run does: loading
                 # rebuilds the collider and the interaction order, and without this reload a
@@ -220,6 +229,8 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                 O.load(str(ckdir / f"{name}.yade.gz"))
                 for h in hooks:  # cached Subdomain / O.forces methods are stale after a load
                     h.rebind(O)
+                if stepper is not None:
+                    stepper.load(ckdir / f"{name}.npz", O)
             if time.time() - t_start > r["max_wall_s"]:
                 raise BudgetExceeded(f"wall time {time.time() - t_start:.0f} s > run.max_wall_s "
                                      f"{r['max_wall_s']} at step {step}")
@@ -244,13 +255,14 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                      "numpy": np.__version__, "python": sys.version.split()[0]},
         "threads": threads,
         "hook_seconds": {type(h).__name__: getattr(h, "seconds", None) for h in hooks},
+        **(stepper.meta() if stepper is not None else {}),
     }
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--spec", required=True, type=Path)
-    ap.add_argument("--packing", required=True, type=Path)
+    ap.add_argument("--packing", type=Path, default=None, help="omitted by packing-free scenes")
     ap.add_argument("--out", required=True, type=Path)
     ap.add_argument("--threads", type=int, default=1)
     a = ap.parse_args(argv)
@@ -269,8 +281,9 @@ def main(argv=None) -> int:
     try:
         result = run(spec, a.packing, out, a.threads)
     except Exception as exc:  # noqa: BLE001 - every failure is reported with its cause
-        code = (3 if isinstance(exc, Diverged) else 4 if isinstance(exc, BudgetExceeded)
-                else 2 if isinstance(exc, Refused) else 1)
+        code = (3 if isinstance(exc, Diverged) or getattr(exc, "diverged", False)
+                else 4 if isinstance(exc, BudgetExceeded)
+                else 2 if isinstance(exc, Refused) or getattr(exc, "refused", False) else 1)
         cause = f"{type(exc).__name__}: {exc}"
         print(f"[run] FAILED ({cause}); partial outputs kept in {out / 'work'}", flush=True)
         write_json(out / "FAILED.json", {**base, "status": "failed", "exit_code": code,

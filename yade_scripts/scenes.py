@@ -235,3 +235,8 @@ FAMILIES = {
                            hooks_viscous_pure_shear),
     "bonded_compression": (build_bonded_compression, attach_bonded_compression),
 }
+
+# coupled SPH-DEM families (issue 5); the module loads no SPH code at import
+from yade_scripts.scenes_coupled import FAMILIES_COUPLED  # noqa: E402
+
+FAMILIES.update(FAMILIES_COUPLED)

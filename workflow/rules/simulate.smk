@@ -20,7 +20,11 @@ rule spec:
 rule simulate:
     input:
         spec="results/runs/{scene}/{variant}/spec.json",
-        packing=lambda wc: f"results/packings/{RUNS[(wc.scene, wc.variant)]['packing_id']}.npz",
+        packing=lambda wc: (
+            [f"results/packings/{RUNS[(wc.scene, wc.variant)]['packing_id']}.npz"]
+            if RUNS[(wc.scene, wc.variant)]["packing_id"]
+            else []
+        ),
     output:
         meta="results/runs/{scene}/{variant}/meta.json",
         timeseries="results/runs/{scene}/{variant}/timeseries.csv",
@@ -29,6 +33,7 @@ rule simulate:
         out=lambda wc, output: str(Path(output.meta).parent),
         script=ROOT / "yade_scripts/run_scene.py",
         py=PY,
+        packing=lambda wc, input: f"--packing {input.packing}" if input.packing else "",
     log:
         "results/runs/{scene}/{variant}/run.log",
     threads: config.get("threads_per_run", 1)
@@ -37,4 +42,4 @@ rule simulate:
         runtime=1440,
     shell:
         "OMP_NUM_THREADS={threads} {params.py} {params.script} --spec {input.spec}"
-        " --packing {input.packing} --out {params.out} --threads {threads} >> {log} 2>&1"
+        " {params.packing} --out {params.out} --threads {threads} >> {log} 2>&1"

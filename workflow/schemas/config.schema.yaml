@@ -31,7 +31,8 @@ $defs:
     properties:
       family:
         description: how the scene is built (yade_scripts/scenes.py FAMILIES)
-        enum: [bonded_compression, viscous_pure_shear, bonded_biaxial, bonded_tension]
+        enum: [bonded_compression, viscous_pure_shear, bonded_biaxial, bonded_tension,
+               sph_pure_shear]
       figure: {type: string, pattern: "^[A-Za-z0-9_]+$"}
       base: {$ref: "#/$defs/sceneParams"}
       presets:
@@ -41,6 +42,14 @@ $defs:
           smoke: {$ref: "#/$defs/sceneParams"}
           quick: {$ref: "#/$defs/sceneParams"}
           paper: {$ref: "#/$defs/sceneParams"}
+      preset_variants:
+        description: variants a preset runs (default all); e.g. smoke a subset of the grid
+        type: object
+        additionalProperties: false
+        properties:
+          smoke: {type: array, items: {type: string}, minItems: 1}
+          quick: {type: array, items: {type: string}, minItems: 1}
+          paper: {type: array, items: {type: string}, minItems: 1}
       variants:
         type: object
         minProperties: 1
@@ -63,8 +72,36 @@ $defs:
             description: if given, the number of particles the packing must hold at least
             type: integer
             minimum: 1
+      block:
+        description: SPH block of the ch. 6.3 pure-shear scene (SI)
+        type: object
+        additionalProperties: false
+        properties:
+          width: {$ref: "#/$defs/positive", description: "block width [m]"}
+          nx: {type: integer, minimum: 4, description: "fluid particles across (resolution)"}
+          ny: {type: integer, minimum: 4, description: "fluid rows (triangular lattice)"}
+          layers: {type: integer, minimum: 1, maximum: 6, description: "DEM boundary layers"}
+          extension: {type: integer, minimum: 0, description: "extra top/bottom row sites per end"}
+          h_over_dx: {type: number, minimum: 0.8, maximum: 2.0}
+      fluid:
+        description: SPH fluid (SI); density or reynolds (density scaling)
+        type: object
+        additionalProperties: false
+        properties:
+          viscosity: {$ref: "#/$defs/positive", description: "dynamic viscosity mu [Pa s]"}
+          density: {$ref: "#/$defs/positive", description: "rho0 [kg/m^3] (thesis 1000)"}
+          reynolds: {$ref: "#/$defs/positive",
+                     description: "density scaling: rho = Re mu / (rate_yy W H)"}
+          bulk_over_stress: {type: number, minimum: 1, description: "rho c0^2 / sigma_diff"}
+          viscosity_model: {enum: [morris, strain_rate]}
+          dt_factor: {type: number, exclusiveMinimum: 0, maximum: 1}
+          band_every: {type: integer, minimum: 1}
+          boundary_velocity: {enum: [noslip, wall], description: "viscous velocity of DEM rows"}
+          av_alpha: {$ref: "#/$defs/nonneg", description: "Monaghan artificial viscosity alpha"}
+          xsph_eps: {type: number, minimum: 0, maximum: 1}
       geometry:
         type: object
+
         additionalProperties: false
         properties:
           dip: {type: number, minimum: 0, exclusiveMaximum: 90, description: "layer dip, degrees"}
@@ -99,6 +136,13 @@ $defs:
           wall_mass: {$ref: "#/$defs/positive"}
           final_strain: {type: number, exclusiveMinimum: 0, maximum: 1,
                          description: "if given, run.steps follows from it"}
+          differential_stress: {$ref: "#/$defs/positive", description: "sigma_1 - sigma_3 [Pa]"}
+          mean_stress: {$ref: "#/$defs/positive", description: "initial pressure [Pa]"}
+          rate_factor: {$ref: "#/$defs/positive",
+                        description: "top/bottom speed / (sigma_diff/(4 mu)) (H/2)"}
+          ramp_strain: {$ref: "#/$defs/nonneg", description: "eps_xx - eps_yy of the ramp"}
+          filter_steps: {type: integer, minimum: 1, description: "side-force filter (steps)"}
+          wall_mass_factor: {type: number, minimum: 1, description: "side-group inertia"}
       run:
         type: object
         additionalProperties: false

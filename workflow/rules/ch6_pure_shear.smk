@@ -1,0 +1,101 @@
+# Issue 5 (thesis 6.3, Figs 6-6, 6-7): pure-shear viscosity verification of the coupled SPH-DEM
+# model, the coupling speed/accuracy benchmark and the stability extremes.
+# Include from the Snakefile after simulate.smk:  include: "workflow/rules/ch6_pure_shear.smk"
+# The runs are the `simulate` rule's (scene ch6_pure_shear, variants of the preset).
+
+CH6 = "ch6_pure_shear"
+CH6_VARIANTS = specs.preset_variants(config, CH6, PRESET)
+
+
+def _ch6(name):
+    return [f"results/runs/{CH6}/{v}/{name}" for v in CH6_VARIANTS]
+
+
+localrules:
+    ch6_viscosity_table,
+    fig_6_6,
+    fig_6_7,
+
+
+rule ch6_viscosity_table:
+    input:
+        metas=_ch6("meta.json"),
+        series=_ch6("timeseries.csv"),
+    output:
+        runs="results/tables/pure_shear_6_3_runs.csv",
+        table="results/tables/viscosity_6_3.csv",
+    log:
+        "results/tables/viscosity_6_3.log",
+    script:
+        "../scripts/ch6_viscosity_table.py"
+
+
+rule fig_6_6:
+    input:
+        runs="results/tables/pure_shear_6_3_runs.csv",
+        series=_ch6("timeseries.csv"),
+    output:
+        "results/figures/fig_6_6.png",
+    params:
+        viscosity=1000.0,
+    log:
+        "results/figures/fig_6_6.log",
+    script:
+        "../scripts/ch6_fig_6_6.py"
+
+
+rule fig_6_7:
+    input:
+        runs="results/tables/pure_shear_6_3_runs.csv",
+        table="results/tables/viscosity_6_3.csv",
+    output:
+        "results/figures/fig_6_7.png",
+    log:
+        "results/figures/fig_6_7.log",
+    script:
+        "../scripts/ch6_fig_6_7.py"
+
+
+# resolution levels (fluid particles across) of the benchmark, per preset
+CH6_BENCH = {"smoke": [6, 8, 10], "quick": [10, 20, 30], "paper": [10, 20, 40]}
+
+
+rule ch6_coupling_benchmark:
+    input:
+        spec=f"results/runs/{CH6}/mu1000_s100/spec.json",
+    output:
+        "results/benchmarks/coupling.csv",
+    params:
+        resolutions=CH6_BENCH[PRESET],
+        quick_nx=RUNS[(CH6, "mu1000_s100")]["block"]["nx"],
+        py=PY,
+        work="results/benchmarks/coupling_runs",
+    threads: 1
+    log:
+        "results/benchmarks/coupling.log",
+    script:
+        "../scripts/ch6_benchmark.py"
+
+
+rule ch6_extremes:
+    input:
+        spec=f"results/runs/{CH6}/mu1000_s100/spec.json",
+    output:
+        "results/benchmarks/coupling_extremes.csv",
+    params:
+        py=PY,
+        work="results/benchmarks/coupling_extremes_runs",
+    threads: 1
+    log:
+        "results/benchmarks/coupling_extremes.log",
+    script:
+        "../scripts/ch6_extremes.py"
+
+
+rule ch6_all:
+    input:
+        "results/figures/fig_6_6.png",
+        "results/figures/fig_6_7.png",
+        "results/tables/viscosity_6_3.csv",
+        "results/benchmarks/coupling.csv",
+        "results/benchmarks/coupling_extremes.csv",

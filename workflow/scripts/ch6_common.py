@@ -1,0 +1,54 @@
+"""Helpers of the ch. 6.3 benchmark/extremes scripts: derive a spec, run it through the runner
+in its own directory, summarise the outcome (pure Python + subprocess)."""
+
+from __future__ import annotations
+
+import copy
+import json
+import subprocess
+from pathlib import Path
+
+import pandas as pd
+
+from analysis.pure_shear import run_summary
+from workflow.specs import deep_merge, sph_pure_shear_plan
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def derive(spec: dict, overrides: dict, name: str) -> dict:
+    s = deep_merge(copy.deepcopy(spec), overrides)
+    if "density" in overrides.get("fluid", {}):
+        s["fluid"].pop("reynolds", None)
+    s["variant"] = name
+    s["run"]["steps"] = sph_pure_shear_plan(s)["steps"]
+    return s
+
+
+def run(py: str, spec: dict, out: Path) -> dict:
+    """Run one spec; returns outcome, exit code, reason, plan and (if completed) summary."""
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "spec.json").write_text(json.dumps(spec, indent=1))
+    plan = sph_pure_shear_plan(spec)
+    r = subprocess.run([py, str(ROOT / "yade_scripts/run_scene.py"), "--spec",
+                        str(out / "spec.json"), "--out", str(out)], capture_output=True,
+                       text=True)
+    (out / "run.log").write_text(r.stdout + r.stderr)
+    res = {"exit_code": r.returncode, "steps_planned": plan["steps"], "dt": plan["dt"],
+           "dt_criterion": plan["dt_criterion"], "density": plan["rho"],
+           "reynolds": plan["reynolds"], "c0": plan["c0"]}
+    if r.returncode == 0:
+        meta = json.loads((out / "meta.json").read_text())
+        s = run_summary(pd.read_csv(out / "timeseries.csv"), plan["dx"])
+        mu = spec["fluid"]["viscosity"]
+        v = spec["loading"]["differential_stress"] / (2.0 * s["rate"])
+        res.update({"outcome": "completed", "reason": "", "wall_s": meta["wall_s"],
+                    "viscosity_run": v, "ratio": v / mu, "rate_r2": s["rate_r2"],
+                    "eps_vol_final": s["eps_vol_final"], "meta": meta})
+    else:
+        failed = out / "FAILED.json"
+        cause = json.loads(failed.read_text())["cause"] if failed.exists() else r.stderr[-300:]
+        res.update({"outcome": {2: "refused", 3: "diverged", 4: "budget"}.get(r.returncode,
+                                                                               "error"),
+                    "reason": cause})
+    return res

@@ -1,0 +1,391 @@
+"""Coupled SPH-DEM scene families (issue 5). Registered into ``scenes.FAMILIES``.
+
+This module imports nothing of ``sph_plugin`` at import time: a DEM-only scene never loads the
+SPH code (the imports are inside the functions that build the coupled scene).
+
+``sph_pure_shear`` - thesis 6.3 (Figs 6-4 .. 6-7), SI units, 2D (YADE x-y plane, depth dx):
+
+* an nx x ny block of equal SPH particles on a regular triangular lattice (spacing dx, rows
+  dy = dx sqrt(3)/2), surrounded on each side by ``block.layers`` layers of DEM particles (YADE
+  spheres, radius dx/2, the same lattice continued): four boundary groups (bottom, top, left,
+  right). The top and bottom rows extend past the corners (``block.extension`` sites beyond the
+  side layers); where groups overlap at the corners they do not interact (thesis: the DEM
+  particles of different boundaries do not interact).
+* SPH-type coupling (``sph_plugin.coupling.CouplingBridge``): every boundary particle near the
+  fluid is a virtual SPH particle (density, pressure and viscous sums) and receives the SPH
+  force, which YADE's NewtonIntegrator applies (``setPermF``), same dt on both sides.
+* Boundary particles slide freely along their wall (tangential motion by the SPH forces, in
+  YADE). Normal to the wall they move with their wall (each group is a rigid "soft-bonded
+  wall" row: the normal force handed to YADE is m_i x the group's normal acceleration). This
+  replaces the thesis's elastic particle-wall contact by its stiff limit (deviation, stated).
+* Top and bottom walls are displacement-controlled: they move towards each other at
+  ``rate_factor x sigma_diff/(4 mu) x H0/2`` each, after a linear velocity ramp over
+  ``ramp_strain``. Left and right walls are force-controlled: the force the fluid exerts on the
+  top and bottom groups is recorded each step, sigma_yy = mean of the two / current width
+  (low-pass over ``filter_steps``), and the side walls push with
+  ``(sigma_yy - sigma_diff) x current height``, so that sigma_yy - sigma_xx = sigma_diff; the
+  side group (mass x ``wall_mass_factor``) moves by Newton's law under that force and the SPH
+  force on it.
+* Walls are YADE boxes that carry no contacts: they move with their group, and their permanent
+  force is the force of the fluid on the group (what the recorder writes as ``<wall>_force``);
+  ``<wall>_pos`` is the fluid surface (half a spacing outside the last fluid row).
+* Strain (analysis): natural strains from the wall positions, eps_xx = ln(Lx/Lx0),
+  eps_yy = ln(Ly/Ly0); the thesis's eps = eps_xx - eps_yy; for an incompressible Newtonian
+  fluid in plane-strain pure shear sigma_diff = 2 mu d(eps_xx - eps_yy)/dt = 4 mu |d eps_yy/dt|.
+
+Scaling: ``workflow.specs.sph_pure_shear_plan`` (density scaling to a block Reynolds number,
+sound speed from a bulk modulus of ``bulk_over_stress x sigma_diff``); a plan needing more than
+``run.max_steps`` is refused before anything runs (exit code 2) with the estimated steps.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import deque
+
+import numpy as np
+
+from workflow.specs import sph_pure_shear_plan
+
+GROUPS = ("bottom", "top", "left", "right")
+AXIS = (1, 1, 0, 0)  # wall normal axis of each group
+SIGN = (-1.0, 1.0, -1.0, 1.0)  # outward normal of each group along its axis
+
+
+class CoupledRefused(ValueError):
+    """The runner maps ``refused = True`` to exit code 2 (refused before running)."""
+
+    refused = True
+
+
+class CoupledDiverged(RuntimeError):
+    """The runner maps ``diverged = True`` to exit code 3 (a guard fired)."""
+
+    diverged = True
+
+
+def _offset(j: int, dx: float) -> float:
+    return 0.5 * dx if j % 2 == 0 else dx
+
+
+def lattice_sites(plan: dict, nx: int, ny: int, layers: int, ext: int) -> dict:
+    """Fluid and boundary-group positions (N, 2) [m] of the triangular lattice."""
+    dx, dy = plan["dx"], plan["dy"]
+    fluid = [(_offset(j, dx) + i * dx, (j + 0.5) * dy) for j in range(ny) for i in range(nx)]
+    left = [(_offset(j, dx) - k * dx, (j + 0.5) * dy) for j in range(ny)
+            for k in range(1, layers + 1)]
+    right = [(_offset(j, dx) + (nx - 1 + k) * dx, (j + 0.5) * dy) for j in range(ny)
+             for k in range(1, layers + 1)]
+    span = layers + ext
+    bottom = [(_offset(j, dx) + i * dx, (j + 0.5) * dy) for j in range(-layers, 0)
+              for i in range(-span, nx + span)]
+    top = [(_offset(j, dx) + i * dx, (j + 0.5) * dy) for j in range(ny, ny + layers)
+           for i in range(-span, nx + span)]
+    return {"fluid": np.array(fluid), "bottom": np.array(bottom), "top": np.array(top),
+            "left": np.array(left), "right": np.array(right)}
+
+
+def build_sph_pure_shear(spec, O, packing) -> dict:
+    """YADE side of the ch. 6.3 scene: boundary groups and walls (the fluid lives in the
+    stepper). Refuses (CoupledRefused) a plan beyond run.max_steps or with c0 < 10 x flow."""
+    from yade import utils
+    from yade.wrapper import (
+        Bo1_Box_Aabb,
+        Bo1_Sphere_Aabb,
+        ForceResetter,
+        FrictMat,
+        Ig2_Sphere_Sphere_ScGeom,
+        InsertionSortCollider,
+        InteractionLoop,
+        Ip2_FrictMat_FrictMat_FrictPhys,
+        Law2_ScGeom_FrictPhys_CundallStrack,
+        NewtonIntegrator,
+    )
+
+    plan = sph_pure_shear_plan(spec)
+    b = spec["block"]
+    if plan["steps"] > spec["run"]["max_steps"]:
+        raise CoupledRefused(
+            f"refused: the plan needs {plan['steps']} steps (dt = {plan['dt']:.3g} s limited by "
+            f"the {plan['dt_criterion']} criterion, t_end = {plan['t_end']:.3g} s, rho = "
+            f"{plan['rho']:.3g} kg/m^3, Re = {plan['reynolds']:.2g}) > run.max_steps = "
+            f"{spec['run']['max_steps']}; use density scaling (fluid.reynolds)")
+    if plan["c0"] < 10.0 * plan["flow_speed"]:
+        raise CoupledRefused(
+            f"refused: c0 = {plan['c0']:.3g} m/s < 10 x flow speed {plan['flow_speed']:.3g} m/s "
+            "(weak compressibility violated): raise fluid.bulk_over_stress")
+    sites = lattice_sites(plan, b["nx"], b["ny"], b["layers"], b.get("extension", 3))
+    dx, dy = plan["dx"], plan["dy"]
+    depth = dx
+    mass = depth * plan["rho"] * dx * dy  # a boundary particle weighs as much as a fluid one
+    O.engines = [
+        ForceResetter(),
+        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()]),
+        InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                        [Law2_ScGeom_FrictPhys_CundallStrack()]),
+        NewtonIntegrator(damping=0.0),
+    ]
+    mat = O.materials.append(FrictMat(density=plan["rho"], young=1e6, poisson=0.3,
+                                      frictionAngle=0.0))
+    groups, ids, tags = {}, [], []
+    for g, name in enumerate(GROUPS):
+        gid = []
+        for x, y in sites[name]:
+            body = utils.sphere((float(x), float(y), 0.0), 0.5 * dx, material=mat)
+            body.state.mass = mass
+            body.state.blockedDOFs = "zXYZ"
+            body.groupMask = 0  # no DEM contact: groups do not interact (nor within a group)
+            gid.append(O.bodies.append(body))
+        groups[name] = gid
+        ids += gid
+        tags += [g] * len(gid)
+    W, H = plan["width"], plan["height"]
+    faces = {"bottom": 0.0, "top": H, "left": 0.25 * dx, "right": W + 0.25 * dx}
+    walls = {}
+    for name, axis in zip(GROUPS, AXIS, strict=True):
+        c = [0.5 * W, 0.5 * H, 0.0]
+        c[axis] = faces[name]
+        half = [0.5 * W + 6 * dx, 0.5 * H + 6 * dx, 2 * dx]
+        half[axis] = 0.01 * dx
+        wall = utils.box(center=tuple(c), extents=tuple(half), fixed=True, material=mat)
+        wall.groupMask = 0
+        walls[name] = [O.bodies.append(wall), axis, 0.0, False]
+    O.dt = plan["dt"]
+    return {
+        "walls": walls,
+        "particle_ids": ids,
+        "tags": tags,
+        "groups": groups,
+        "faces0": faces,
+        "fluid_n": int(len(sites["fluid"])),
+        "depth": depth,
+        "boundary_mass": mass,
+        "plan": plan,
+        "domain": [-W, 2 * W, -H, 2 * H],
+    }
+
+
+def attach_sph_pure_shear(spec, info) -> list:
+    return []  # the walls are driven by the stepper (they need the SPH forces of each step)
+
+
+class PureShearStepper:
+    """One coupled step of the ch. 6.3 scene: replaces ``O.step()`` in the runner.
+
+    ``step()``; ``save(path)`` / ``load(path, O)`` (numpy state in an .npz next to the YADE
+    checkpoint; ``load`` rebuilds the bridge, as the runner reloads after every checkpoint);
+    ``meta()`` (time step, plan, cost split) for meta.json."""
+
+    def __init__(self, spec, info, O):
+        import numba
+
+        # numba's OpenMP layer on 2 threads next to YADE segfaulted in O.step() (measured,
+        # sph_plugin/coupling_cases.py): one numba thread in coupled runs
+        numba.set_num_threads(1)
+        self.spec, self.info, self.O = spec, info, O
+        self.plan = plan = info["plan"]
+        ld = spec["loading"]
+        self.dt = plan["dt"]
+        self.sd = float(ld["differential_stress"])
+        self.depth = float(info["depth"])
+        self.v_wall = ld["rate_factor"] * plan["rate_yy"] * plan["height"] / 2.0
+        self.ramp_t = ld["ramp_strain"] / (2.0 * plan["rate_yy"])
+        self.alpha = 1.0 / ld["filter_steps"]
+        self.mass = float(info["boundary_mass"])
+        self.bids = [int(i) for g in GROUPS for i in info["groups"][g]]
+        self.gid = np.concatenate([np.full(len(info["groups"][g]), k)
+                                   for k, g in enumerate(GROUPS)])
+        self.gmass = np.array([self.mass * len(info["groups"][g]) for g in GROUPS])
+        self.gmass[2:] *= ld.get("wall_mass_factor", 1.0)
+        self.row_of = {b: k for k, b in enumerate(self.bids)}
+        self._gsel = [np.flatnonzero(self.gid == k) for k in range(4)]
+        self.F = np.zeros((len(self.bids), 3))
+        self.wall_ids = [info["walls"][g][0] for g in GROUPS]
+        self.faces0 = np.array([info["faces0"][g] for g in GROUPS])
+        self.u = np.zeros(4)  # outward normal velocity of each group (v_{n-1/2})
+        self.disp = np.zeros(4)  # outward displacement of each group
+        self.sigma_yy = float(ld["mean_stress"])  # filtered measured sigma_yy [Pa]
+        self.fn = np.zeros(4)
+        self.step_count = 0
+        self.acc_timers = {}
+        self.check_every = int(spec["run"]["record_every"])
+        x = lattice_sites(plan, spec["block"]["nx"], spec["block"]["ny"],
+                          spec["block"]["layers"], spec["block"].get("extension", 3))["fluid"]
+        self._make_bridge(x, np.zeros_like(x), np.full(len(x), plan["rho"]))
+
+    # ------------------------------------------------------------------ set-up
+    def _config(self):
+        from sph_plugin.config import Domain, SPHConfig
+        from sph_plugin.timestep import TimestepControl, estimate_dt
+
+        p, f = self.plan, self.spec["fluid"]
+        W, H = p["width"], p["height"]
+        ctl = TimestepControl(factor=f["dt_factor"])
+        cfg = SPHConfig(domain=Domain((-0.6 * W, -0.6 * H), (1.6 * W, 1.6 * H), (False, False)),
+                        h=p["h"], c0=p["c0"], rho0=p["rho"],
+                        background_pressure=float(self.spec["loading"]["mean_stress"]),
+                        viscosity=f["viscosity_model"], timestep=ctl,
+                        boundary_velocity=f.get("boundary_velocity", "noslip"),
+                        av_alpha=f.get("av_alpha", 0.0), xsph_eps=f.get("xsph_eps", 0.0))
+        # the step of the plan (known before the run) is the one sph_plugin's controller picks
+        dt, crit = estimate_dt(p["h"], p["c0"], p["flow_speed"], f["viscosity"] / p["rho"], (),
+                               ctl)
+        if abs(dt - p["dt"]) > 1e-9 * dt or crit != p["dt_criterion"]:
+            raise CoupledRefused(f"plan dt {p['dt']:.6g} ({p['dt_criterion']}) differs from "
+                                 f"sph_plugin.timestep {dt:.6g} ({crit})")
+        return cfg
+
+    def _make_bridge(self, x, v, rho):
+        from sph_plugin.coupling import CouplingBridge
+        from sph_plugin.state import FLUID, make_particles
+
+        p = self.plan
+        fluid = make_particles(x, FLUID, p["rho"], p["rho"] * p["dx"] * p["dy"],
+                               float(self.spec["fluid"]["viscosity"]), v=v)
+        fluid.rho[:] = rho
+        self.br = CouplingBridge(self.O, fluid, self._config(), self.bids, coupling="sph",
+                                 dt=self.dt, band_every=self.spec["fluid"].get("band_every", 10),
+                                 depth=self.depth)
+        self.br.step_count = self.step_count
+        self._band_ref = None
+        self._set_perm_f = self.O.forces.setPermF
+        self._walls = [self.O.bodies[i] for i in self.wall_ids]
+
+    def rebind(self, O) -> None:
+        self.O = O
+
+    # ------------------------------------------------------------------ state
+    def lengths(self) -> tuple[float, float]:
+        f = self.faces0 + np.array(SIGN) * self.disp
+        return f[3] - f[2], f[1] - f[0]
+
+    def save(self, path) -> None:
+        br = self.br
+        n = br.n_own
+        self._add_timers()
+        np.savez(path, x=br.state.x[:n], v=br.state.v[:n], rho=br.state.rho[:n], u=self.u,
+                 disp=self.disp, sigma_yy=self.sigma_yy, step_count=self.step_count,
+                 timers=np.array([self.acc_timers.get(k, 0.0) for k in _TIMER_KEYS]))
+
+    def load(self, path, O) -> None:
+        d = np.load(path)
+        self.O = O
+        self.u, self.disp = d["u"].copy(), d["disp"].copy()
+        self.sigma_yy = float(d["sigma_yy"])
+        self.step_count = int(d["step_count"])
+        self.acc_timers = dict(zip(_TIMER_KEYS, d["timers"].tolist(), strict=True))
+        self._make_bridge(d["x"], d["v"], d["rho"])
+        self.br.refresh_band()
+
+    def _add_timers(self):
+        br = self.br
+        for k, val in br.timers.items():
+            self.acc_timers[k] = self.acc_timers.get(k, 0.0) + val
+        self.acc_timers["steps"] = self.acc_timers.get("steps", 0.0) + br.timed_steps
+        br.reset_timers()
+
+    # ------------------------------------------------------------------ one step
+    def _band_rows(self):
+        br = self.br
+        rows = np.array([self.row_of[b] for b in br.band_ids], dtype=np.int64)
+        g = self.gid[rows]
+        self._band_rows_all = rows
+        self._band_group = [np.flatnonzero(g == k) for k in range(4)]
+        self._band_ref = br.band_ids
+
+    def step(self) -> None:
+        from sph_plugin.coupling import _kick_drift
+
+        br, dt = self.br, self.dt
+        tb = time.perf_counter()
+        if br.step_count % br.band_every == 0:
+            br.refresh_band()
+        if br.band_ids is not self._band_ref:
+            self._band_rows()
+        br.timers["band"] += time.perf_counter() - tb
+        br.evaluate()
+        t0 = time.perf_counter()
+        fout = br.fout[: br.m_band]
+        for k in range(4):  # outward normal force of the fluid on each group [N]
+            self.fn[k] = SIGN[k] * fout[self._band_group[k], AXIS[k]].sum()
+        Lx, Ly = self.lengths()
+        s_yy = (self.fn[0] + self.fn[1]) / (2.0 * Lx * self.depth)
+        self.sigma_yy += self.alpha * (s_yy - self.sigma_yy)
+        t_half = (self.step_count + 0.5) * dt
+        ramp = min(1.0, t_half / self.ramp_t) if self.ramp_t > 0 else 1.0
+        u_new = np.empty(4)
+        u_new[0:2] = -self.v_wall * ramp  # top and bottom move inwards
+        f_side = (self.sigma_yy - self.sd) * Ly * self.depth  # inward push of each side wall
+        u_new[2:] = self.u[2:] + dt * (self.fn[2:] - f_side) / self.gmass[2:]
+        F = self.F
+        F[:] = 0.0
+        F[self._band_rows_all] = fout
+        for k in range(4):  # normal: the particles move with their wall
+            F[self._gsel[k], AXIS[k]] = SIGN[k] * self.mass * (u_new[k] - self.u[k]) / dt
+        deque(map(self._set_perm_f, self.bids, F.tolist()), 0)
+        for k in range(4):
+            fw = [0.0, 0.0, 0.0]
+            fw[AXIS[k]] = SIGN[k] * self.fn[k]
+            self._set_perm_f(self.wall_ids[k], tuple(fw))
+            vw = [0.0, 0.0, 0.0]
+            vw[AXIS[k]] = SIGN[k] * u_new[k]
+            self._walls[k].state.vel = tuple(vw)
+        self.u = u_new
+        self.disp += dt * u_new
+        t1 = time.perf_counter()
+        a = br._v
+        _kick_drift(a["kind"], a["x"], a["v"], a["rho"], a["acc"], a["drho"], a["xdot"], dt,
+                    not br._summation, br.lo, br.box, br.periodic)
+        t2 = time.perf_counter()
+        self.O.step()
+        t3 = time.perf_counter()
+        br.timers["handback"] += t1 - t0
+        br.timers["sph"] += t2 - t1
+        br.timers["yade"] += t3 - t2
+        br.timed_steps += 1
+        br.step_count += 1
+        br.time += dt
+        self.step_count += 1
+        if self.step_count % self.check_every == 0:
+            self.check()
+
+    def check(self) -> None:
+        """Fluid guards: finite state, density within 20 % of rho0, inside the SPH domain."""
+        br = self.br
+        n = br.n_own
+        x, v, rho = br.state.x[:n], br.state.v[:n], br.state.rho[:n]
+        if not (np.isfinite(x).all() and np.isfinite(v).all() and np.isfinite(rho).all()):
+            raise CoupledDiverged(f"non-finite fluid state at step {self.step_count}")
+        dev = float(np.abs(rho / self.plan["rho"] - 1.0).max())
+        if dev > 0.2:
+            raise CoupledDiverged(f"fluid density deviates by {dev:.2f} from rho0 at step "
+                                  f"{self.step_count}")
+        lo, hi = br.lo, br.lo + br.box
+        if (x < lo).any() or (x > hi).any():
+            raise CoupledDiverged(f"a fluid particle left the SPH domain at step "
+                                  f"{self.step_count}")
+
+    # ------------------------------------------------------------------ reporting
+    def meta(self) -> dict:
+        self._add_timers()
+        n = max(self.acc_timers.get("steps", 0.0), 1.0)
+        cost = {k: 1e3 * self.acc_timers.get(k, 0.0) / n for k in _TIMER_KEYS[:-1]}
+        br = self.br
+        rho = br.state.rho[: br.n_own]
+        return {"sph_plan": self.plan, "cost_ms": cost, "particles_sph": int(br.n_own),
+                "particles_dem": len(self.bids), "coupled_bodies": int(br.m_band),
+                "fluid_rho_rel_range": [float(rho.min() / self.plan["rho"] - 1.0),
+                                        float(rho.max() / self.plan["rho"] - 1.0)]}
+
+
+_TIMER_KEYS = ("band", "exchange", "sph", "handback", "yade", "steps")
+
+
+def stepper_sph_pure_shear(spec, info, O) -> PureShearStepper:
+    return PureShearStepper(spec, info, O)
+
+
+# family = (build, attach, hooks, stepper); see yade_scripts/run_scene.py
+FAMILIES_COUPLED = {
+    "sph_pure_shear": (build_sph_pure_shear, attach_sph_pure_shear, None, stepper_sph_pure_shear),
+}
