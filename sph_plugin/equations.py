@@ -48,7 +48,9 @@ from .state import FLUID
 VISC_NONE = 0
 VISC_MORRIS = 1
 VISC_STRAIN_RATE = 2
-VISCOSITY_IDS = {"none": VISC_NONE, "morris": VISC_MORRIS, "strain_rate": VISC_STRAIN_RATE}
+VISC_FULL = 3
+VISCOSITY_IDS = {"none": VISC_NONE, "morris": VISC_MORRIS, "strain_rate": VISC_STRAIN_RATE,
+                 "full": VISC_FULL}
 
 
 def tait_b(c0: float, rho0: float, gamma: float) -> float:
@@ -277,6 +279,13 @@ def rates(
                 a0 += s * u0
                 a1 += s * u1
                 a2 += s * u2
+            elif visc_model == VISC_FULL:
+                # central pair form (d+2) s (v_ij.x_ij) x_ij / r^2 -> div(2 mu D) + mu grad div v
+                s = (dim + 2) * mj * (mu[i] + mu[j]) * (u0 * d0 + u1 * d1 + u2 * d2) * f / (
+                    rhoi * rhoj * (r2 + eta2))
+                a0 += s * d0
+                a1 += s * d1
+                a2 += s * d2
             elif visc_model == VISC_STRAIN_RATE:
                 mf = mj * f
                 if dim == 1:
