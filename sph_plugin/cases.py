@@ -151,6 +151,11 @@ class HydrostaticCase:
         fluid.rho[:] = bd.hydrostatic_density(self.depth - fluid.x[:, 1], self.rho0, b, 7.0,
                                               self.g)
         fluid.m[:] = fluid.rho * dx * dx
+        if self.boundary_pressure == "continuity":
+            # thesis-style walls integrate their own density: start them hydrostatic as well
+            # (starting at rho0 they are far from equilibrium: 20-60 % pressure errors)
+            walls.rho[:] = bd.hydrostatic_density(np.maximum(self.depth - walls.x[:, 1], 0.0),
+                                                  self.rho0, b, 7.0, self.g)
         state = ParticleState.concatenate([fluid, walls])
         t = layers * dx
         domain = Domain(lo=(-t, -t), hi=(width + t, 1.5 * self.depth), periodic=(False, False))

@@ -62,3 +62,25 @@ def test_set_nonfluid_motion_and_refusal_of_fluid_indices(fluid_with_disc):
     assert np.allclose(st.x[disc], new_x)
     with pytest.raises(ValueError):
         solver.set_nonfluid_motion([0], st.x[[0]], st.v[[0]])  # particle 0 is fluid
+
+
+def test_lennard_jones_reaction_acts_on_the_wall():
+    # one fluid particle inside the LJ range of a fixed virtual particle (eq. 5-25): the force
+    # on the virtual particle is exactly minus the LJ force on the fluid particle
+    from sph_plugin import BOUNDARY, ParticleState, make_particles
+
+    r0 = DX
+    fluid = make_particles([[0.5 * r0 + 0.4 * DX, 0.5]], FLUID, RHO0, RHO0 * DX * DX, 0.0)
+    wall = make_particles([[0.5 * r0 - 0.4 * DX, 0.5]], BOUNDARY, RHO0, RHO0 * DX * DX, 0.0)
+    st = ParticleState.concatenate([fluid, wall])
+    dom = Domain(lo=(-0.5, 0.0), hi=(0.5, 1.0), periodic=(True, True))
+    cfg = SPHConfig(domain=dom, h=DX, c0=1.0, rho0=RHO0, viscosity="none", lj_d=2.0, lj_r0=r0,
+                    boundary_pressure="continuity")
+    solver = Solver(st, cfg)
+    solver.evaluate()
+    r = 0.8 * DX
+    lj = 2.0 * ((r0 / r) ** 12 - (r0 / r) ** 4) / r  # |acceleration| from eq. 5-25
+    assert solver.acc[0, 0] == pytest.approx(lj, rel=1e-12)  # repulsive, pointing away (+x)
+    f = solver.forces()
+    assert f[1, 0] == pytest.approx(-f[0, 0], rel=1e-14)
+    assert solver.acc[0, 1] == 0.0

@@ -5,6 +5,10 @@ extrapolated from the fluid, Adami et al. 2012), quintic kernel h = dx, c0 = 10 
 water viscosity plus Monaghan artificial viscosity alpha = 0.2 to damp the acoustic start-up
 noise (without it the undamped noise reaches 4 % of the local pressure by t = 2 s). Measured:
 worst particle 0.9 % (depth > 3 dx), largest displacement 0.02 dx over 2 s.
+
+The thesis-style walls (boundary particles integrate their own continuity density, started
+hydrostatic) with and without the Lennard-Jones repulsion 5-25 (D = 10 m^2/s^2 ~ (largest
+velocity)^2, r0 = dx) pass the same 2 % check: measured 1.1 % and 0.9 %.
 """
 
 import numpy as np
@@ -41,3 +45,18 @@ def test_no_drift(column):
     assert np.abs(s.v[f]).max() < 1e-3 * np.sqrt(case.g * case.depth)
     # the column keeps its height: top row within a tenth of a spacing
     assert abs(s.x[f, 1].max() - (case.depth - 0.5 * case.dx)) < 0.1 * case.dx
+
+
+@pytest.mark.parametrize("lj_d", [0.0, 10.0])
+def test_thesis_walls_continuity_density_and_lennard_jones(lj_d):
+    case = HydrostaticCase(n_deep=20, av_alpha=0.2, boundary_pressure="continuity", lj_d=lj_d)
+    solver = case.make_solver()
+    s = solver.state
+    f = s.kind == FLUID
+    x_start = s.x[f].copy()
+    solver.run(2.0)
+    depth = case.depth - s.x[f, 1]
+    away = depth > 3 * case.dx
+    p_exact = case.rho0 * case.g * depth[away]
+    assert (np.abs(s.p[f][away] - p_exact) / p_exact).max() < 0.02
+    assert np.abs(s.x[f] - x_start).max() < 0.1 * case.dx
