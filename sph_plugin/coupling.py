@@ -413,7 +413,8 @@ class CouplingBridge:
         self.drho = np.zeros(cap)
         self.vvisc = np.zeros((cap, dim))
         self.c = np.full(cap, cfg.c0)
-        self.tau = np.zeros((cap if self.visc_id == eq.VISC_STRAIN_RATE else 1, dim, dim))
+        self.tau = np.zeros((cap if self.visc_id in (eq.VISC_STRAIN_RATE, eq.VISC_FULL) else 1,
+                             dim, dim))
         self.wall_acc = np.zeros((cap, dim))
         self.fout = np.zeros((max(nc, 1), 3))
         self.vals = np.zeros(13 * max(nc, 1))
@@ -550,6 +551,9 @@ class CouplingBridge:
         if self.visc_id == eq.VISC_STRAIN_RATE:
             eq.viscous_stress_over_rho2(a["kind"], a["vvisc"], a["rho"], a["m"], a["mu"], nl.nbr,
                                         nl.ndx, nl.nf, nl.nn, a["tau"])
+        elif self.visc_id == eq.VISC_FULL:
+            eq.transposed_gradient_over_rho2(a["kind"], a["vvisc"], a["rho"], a["m"], a["mu"],
+                                             nl.nbr, nl.ndx, nl.nf, nl.nn, a["tau"])
         eq.rates(
             a["kind"], a["v"], a["vvisc"], a["rho"], a["p"], a["c"], a["m"], a["mu"], a["tau"],
             nl.nbr, nl.ndx, nl.nf, nl.nw, nl.nn, self.visc_id, cfg.av_alpha, cfg.av_beta, cfg.h,

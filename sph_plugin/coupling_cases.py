@@ -72,9 +72,9 @@ def _scene(O, yade, gravity=(0.0, 0.0, 0.0)):
     ]
 
 
-def _config(lo, hi, periodic, body=()):
+def _config(lo, hi, periodic, body=(), viscosity="morris"):
     return SPHConfig(domain=Domain(tuple(lo), tuple(hi), tuple(periodic)), h=DX, c0=C0,
-                     rho0=RHO0, viscosity="morris", body_force=tuple(body))
+                     rho0=RHO0, viscosity=viscosity, body_force=tuple(body))
 
 
 def _rows(O, utils, nx, ys, vel=(0.0, 0.0, 0.0)):
@@ -151,7 +151,7 @@ def momentum(coupling="sph", gravity=0.0, steps=200):
     }
 
 
-def _channel(O, utils, nx, ny, top_vel):
+def _channel(O, utils, nx, ny, top_vel, viscosity="morris"):
     """Fluid nx x ny between a fixed bottom triple row and a top triple row of DEM spheres."""
     H = ny * DX
     L = nx * DX
@@ -159,14 +159,14 @@ def _channel(O, utils, nx, ny, top_vel):
     fluid = make_particles(x, FLUID, RHO0, RHO0 * DX * DX, MU)
     bottom = _rows(O, utils, nx, [-(k + 0.5) * DX for k in range(3)])
     top = _rows(O, utils, nx, [H + (k + 0.5) * DX for k in range(3)], vel=top_vel)
-    cfg = _config((0.0, -5 * DX), (L, H + 5 * DX), (True, False))
+    cfg = _config((0.0, -5 * DX), (L, H + 5 * DX), (True, False), viscosity=viscosity)
     return fluid, cfg, bottom, top, H, L
 
 
-def couette(nx=12, ny=16, u_top=0.01, t_over_tvisc=1.0):
+def couette(nx=12, ny=16, u_top=0.01, t_over_tvisc=1.0, viscosity="morris"):
     yade, O, utils = _yade()
     _scene(O, yade)
-    fluid, cfg, bottom, top, H, L = _channel(O, utils, nx, ny, (u_top, 0.0, 0.0))
+    fluid, cfg, bottom, top, H, L = _channel(O, utils, nx, ny, (u_top, 0.0, 0.0), viscosity)
     br = CouplingBridge(O, fluid, cfg, bottom + top, coupling="sph", depth=DX, band_every=20,
                         flow_speed=u_top)
     nu = MU / RHO0

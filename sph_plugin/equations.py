@@ -18,6 +18,9 @@ Implemented:
   . grad_i W_ij`` with the SPH strain-rate tensor ``eps^ab = sum_j m_j/rho_j (v_ji^b d_a W +
   v_ji^a d_b W) - 2/3 delta^ab sum_j m_j/rho_j v_ji . grad W`` (the 2/3 is the deviator of the
   plane-strain 3D tensor, as in the thesis);
+  ``FULL`` (issue 5): Morris's term plus the two-loop term ``sum_j m_j (tau_i + tau_j) .
+  grad_i W_ij`` with ``tau_i^ab = mu_i (d_a v_b)_i / rho_i^2`` (kernel-gradient corrected
+  velocity gradient, ``transposed_gradient_over_rho2``); see "Why FULL" below;
 * Monaghan artificial viscosity (5-19): ``Pi_ij = (-alpha c_ij phi_ij + beta phi_ij^2)/rho_ij``
   for ``v_ij . x_ij < 0``, ``phi_ij = h v_ij.x_ij/(r^2 + eta^2)``, ``eta^2 = 0.01 h^2``;
 * XSPH (5-28): ``dx_i/dt = v_i + eps sum_j 2 m_j/(rho_i+rho_j) v_ji W_ij`` (fluid neighbours);
@@ -31,6 +34,32 @@ Boundary (and virtual) particles: their pressure is either extrapolated from the
 density by the inverse EOS) or follows from their own continuity density (thesis: "same
 properties as fluid particles"). For the viscous terms they carry either the wall velocity or the
 no-slip ghost velocity ``2 v_w - sum_f v_f W_wf / sum_f W_wf`` (Adami et al. 2012).
+
+Why FULL (derivation, 2D, issue 5). Continuum limits of the pair sums, with ``V_j = m_j/rho_j``,
+``F = W'(r)/r``, ``e = x_ij/r`` and ``sum_j V_j F r^2 -> -d`` (integration by parts):
+``sum_j V_j F v_ij -> (1/2) lap v`` and ``sum_j V_j F (v_ij.e) e -> (lap v + 2 grad div v) /
+(2(d+2))``. The momentum flux through a plane (virial stress ``sigma^ab``, a = plane normal, b =
+force component; traction ``t_b = n_a sigma^ab``) of a pair force ``K(r)[alpha v_ij + beta
+(v_ij.e) e]`` on a linear field ``v = A x`` (``A_bc = d_c v_b``) is, in units where Morris
+(alpha = 2, beta = 0) gives ``mu lap v``: ``mu[(alpha/2 + beta/8) A_ba + beta/8 (A_ab +
+delta_ab tr A)]``. Hence, for pure shear (A traceless symmetric):
+
+* Morris (2, 0): bulk ``mu lap v``, boundary traction ``mu A_nn``: half of ``2 mu A_nn``
+  (measured 0.496, and 0.53 in the ch. 6.3 runs); in simple shear the two agree.
+* Espanol & Revenga-type (1, 4), bulk ``mu (lap v + grad div v)``: traction ``1.5 mu A_nn``
+  (measured 0.744 = mean of the Morris and central results below): the pair sum represents a
+  non-symmetric stress with the right divergence, not ``2 mu D``.
+* central (0, 8) = Monaghan's ``2(d+2)`` form, stress ``mu(A + A^T + delta tr A)``: traction
+  ``2 mu A_nn`` on the triangular lattice (measured 0.992), but it needs an isotropic
+  4th moment ``sum e e e e``: on the square lattice of the Poiseuille test the shear viscosity
+  is off (relative L2 error 21 % at steady state against the 1 % tolerance). Rejected.
+* FULL: Morris (stress ``mu A_ba``, only the 2nd moment, isotropic on any lattice) plus the
+  two-loop term, whose stress is ``mu A_ab`` exactly for a linear field (corrected gradient):
+  together ``mu (A + A^T) = 2 mu D`` at boundaries, ``mu (lap v + grad div v)`` =
+  ``div(2 mu D)`` in the bulk. The Morris part damps the zero-energy (checkerboard) modes the
+  two-loop term cannot see (the thesis's pure 5-17 form blew up at step ~2300-2850 in ch. 6.3).
+  Measured: traction 0.996 / 0.980 of ``2 mu A_nn`` (top / side walls), Poiseuille errors as
+  Morris (div v = 0), stable for the whole ch. 6.3 quick run.
 
 Momentum is exchanged only in pairs with at least one fluid particle; each pair force is
 antisymmetric, so the force on a non-fluid particle (``m_i a_i``) is exactly the reaction of the
@@ -212,6 +241,99 @@ def viscous_stress_over_rho2(kind, vvisc, rho, m, mu, nbr, ndx, nf, nn, tau):
 
 
 @nb.njit(parallel=True, cache=True)
+def transposed_gradient_over_rho2(kind, vvisc, rho, m, mu, nbr, ndx, nf, nn, tau):
+    """tau_i^ab = mu_i (d v_b / d x_a)_i / rho_i^2, the second half of ``FULL`` viscosity.
+
+    Used in the symmetric two-loop form ``sum_j m_j (tau_i + tau_j) . grad_i W_ij``, which
+    gives ``(1/rho) d_b (mu d_a v_b)`` = ``mu grad(div v) / rho``: added to the Morris term
+    (``mu lap v``) it makes ``div(2 mu D)``, and at a traction boundary the virial stress of the
+    pair sums is ``mu (grad v + grad v^T)`` instead of Morris's ``mu grad v`` alone.
+    The gradient is kernel-gradient corrected (``e = M^-1 e_raw`` with ``M_ac = sum_j V_j
+    x_ji^c d_a W_ij``), so it is exact for a linear field also for particles with truncated
+    support (the outer boundary layers); rows with a near-singular M keep the raw gradient.
+    """
+    n, dim = vvisc.shape
+    for i in nb.prange(n):
+        # raw gradient g_ab ~ d v_b / d x_a and M_ac, as scalars (no allocation in the loop)
+        g00 = g01 = g02 = g10 = g11 = g12 = g20 = g21 = g22 = 0.0
+        m00 = m01 = m02 = m10 = m11 = m12 = m20 = m21 = m22 = 0.0
+        for k in range(nn[i]):
+            j = nbr[i, k]
+            vol = m[j] / rho[j] * nf[i, k]
+            x0 = ndx[i, k, 0]
+            x1 = ndx[i, k, 1] if dim > 1 else 0.0
+            x2 = ndx[i, k, 2] if dim > 2 else 0.0
+            u0 = vvisc[j, 0] - vvisc[i, 0]
+            u1 = vvisc[j, 1] - vvisc[i, 1] if dim > 1 else 0.0
+            u2 = vvisc[j, 2] - vvisc[i, 2] if dim > 2 else 0.0
+            q0 = x0 * vol
+            q1 = x1 * vol
+            q2 = x2 * vol
+            g00 += u0 * q0
+            g01 += u1 * q0
+            g02 += u2 * q0
+            g10 += u0 * q1
+            g11 += u1 * q1
+            g12 += u2 * q1
+            g20 += u0 * q2
+            g21 += u1 * q2
+            g22 += u2 * q2
+            m00 -= x0 * q0
+            m01 -= x1 * q0
+            m02 -= x2 * q0
+            m10 -= x0 * q1
+            m11 -= x1 * q1
+            m12 -= x2 * q1
+            m20 -= x0 * q2
+            m21 -= x1 * q2
+            m22 -= x2 * q2
+        if dim < 3:
+            m22 = 1.0
+        if dim < 2:
+            m11 = 1.0
+        # inverse of M by cofactors (the unused diagonal set to 1)
+        c00 = m11 * m22 - m12 * m21
+        c01 = m12 * m20 - m10 * m22
+        c02 = m10 * m21 - m11 * m20
+        det = m00 * c00 + m01 * c01 + m02 * c02
+        if abs(det) > 0.1:  # enough neighbours: correct; else keep the raw gradient
+            r = 1.0 / det
+            i00 = c00 * r
+            i01 = (m02 * m21 - m01 * m22) * r
+            i02 = (m01 * m12 - m02 * m11) * r
+            i10 = c01 * r
+            i11 = (m00 * m22 - m02 * m20) * r
+            i12 = (m02 * m10 - m00 * m12) * r
+            i20 = c02 * r
+            i21 = (m01 * m20 - m00 * m21) * r
+            i22 = (m00 * m11 - m01 * m10) * r
+            e00 = i00 * g00 + i01 * g10 + i02 * g20
+            e01 = i00 * g01 + i01 * g11 + i02 * g21
+            e02 = i00 * g02 + i01 * g12 + i02 * g22
+            e10 = i10 * g00 + i11 * g10 + i12 * g20
+            e11 = i10 * g01 + i11 * g11 + i12 * g21
+            e12 = i10 * g02 + i11 * g12 + i12 * g22
+            e20 = i20 * g00 + i21 * g10 + i22 * g20
+            e21 = i20 * g01 + i21 * g11 + i22 * g21
+            e22 = i20 * g02 + i21 * g12 + i22 * g22
+        else:
+            e00, e01, e02, e10, e11, e12, e20, e21, e22 = g00, g01, g02, g10, g11, g12, g20, \
+                g21, g22
+        sc = mu[i] / (rho[i] * rho[i])
+        tau[i, 0, 0] = sc * e00
+        if dim > 1:
+            tau[i, 0, 1] = sc * e01
+            tau[i, 1, 0] = sc * e10
+            tau[i, 1, 1] = sc * e11
+        if dim > 2:
+            tau[i, 0, 2] = sc * e02
+            tau[i, 1, 2] = sc * e12
+            tau[i, 2, 0] = sc * e20
+            tau[i, 2, 1] = sc * e21
+            tau[i, 2, 2] = sc * e22
+
+
+@nb.njit(parallel=True, cache=True)
 def rates(
     kind, v, vvisc, rho, p, c, m, mu, tau, nbr, ndx, nf, nw, nn,
     visc_model, av_alpha, av_beta, h, xsph_eps, lj_d, lj_r0, body, continuity_fluid,
@@ -274,19 +396,12 @@ def rates(
             a0 += g * d0
             a1 += g * d1
             a2 += g * d2
-            if visc_model == VISC_MORRIS:
+            if visc_model == VISC_MORRIS or visc_model == VISC_FULL:
                 s = mj * (mu[i] + mu[j]) * r2 * f / (rhoi * rhoj * (r2 + eta2))
                 a0 += s * u0
                 a1 += s * u1
                 a2 += s * u2
-            elif visc_model == VISC_FULL:
-                # central pair form (d+2) s (v_ij.x_ij) x_ij / r^2 -> div(2 mu D) + mu grad div v
-                s = (dim + 2) * mj * (mu[i] + mu[j]) * (u0 * d0 + u1 * d1 + u2 * d2) * f / (
-                    rhoi * rhoj * (r2 + eta2))
-                a0 += s * d0
-                a1 += s * d1
-                a2 += s * d2
-            elif visc_model == VISC_STRAIN_RATE:
+            if visc_model == VISC_STRAIN_RATE or visc_model == VISC_FULL:
                 mf = mj * f
                 if dim == 1:
                     a0 += mf * (tau[i, 0, 0] + tau[j, 0, 0]) * d0

@@ -87,7 +87,8 @@ class Solver:
         self.drho = np.zeros(n)
         self.vvisc = np.zeros((n, dim))
         self.c = np.full(n, cfg.c0)
-        self.tau = np.zeros((n if self.visc_id == eq.VISC_STRAIN_RATE else 1, dim, dim))
+        self.tau = np.zeros((n if self.visc_id in (eq.VISC_STRAIN_RATE, eq.VISC_FULL) else 1,
+                             dim, dim))
         self.x0 = np.zeros((n, dim))
         self.v0 = np.zeros((n, dim))
         self.rho0 = np.zeros(n)

@@ -104,6 +104,9 @@ def evaluate(a, p):
     if p.visc_id == eq.VISC_STRAIN_RATE:
         eq.viscous_stress_over_rho2(a.kind, a.vvisc, a.rho, a.m, a.mu, a.nbr, a.ndx, a.nf,
                                     a.nn, a.tau)
+    elif p.visc_id == eq.VISC_FULL:
+        eq.transposed_gradient_over_rho2(a.kind, a.vvisc, a.rho, a.m, a.mu, a.nbr, a.ndx, a.nf,
+                                         a.nn, a.tau)
     eq.rates(a.kind, a.v, a.vvisc, a.rho, a.p, a.c, a.m, a.mu, a.tau, a.nbr, a.ndx, a.nf, a.nw,
              a.nn, p.visc_id, p.av_alpha, p.av_beta, p.h, p.xsph_eps, p.lj_d, p.lj_r0, a.body,
              not p.summation, not p.extrapolate, a.acc, a.drho, a.xdot)
