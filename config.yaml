@@ -140,7 +140,7 @@ scenes:
     base: &ch6_base
       block: {width: 0.1, nx: 20, ny: 23, layers: 3, extension: 3, h_over_dx: 1.0}
       fluid: {viscosity: 1000.0, reynolds: 0.01, bulk_over_stress: 100.0,
-              viscosity_model: morris, dt_factor: 1.0, band_every: 10}
+              viscosity_model: full, dt_factor: 1.0, band_every: 10}
       loading: {differential_stress: 100.0, mean_stress: 600.0, rate_factor: 1.0,
                 ramp_strain: 0.01, final_strain: 0.1, filter_steps: 50, wall_mass_factor: 1.0}
       run: {steps: 1, record_every: 50, events_every: 1000000, snapshot_every: 0, vtk_every: 0,

@@ -37,9 +37,9 @@ class SPHConfig:
         background_pressure: p_b [Pa] added to the Tait pressure (0 = thesis).
         kernel: 'quintic' (thesis), 'cubic' or 'wendland_c2'.
         density: 'continuity' (eq. 5-14, thesis) or 'summation' (eq. 5-12).
-        viscosity: 'morris' (Morris et al. 1997), 'full' (central pair form that transmits the
-            full Newtonian stress 2 mu D at boundaries, see equations.py), 'strain_rate'
-            (thesis 5-16/5-17) or 'none'.
+        viscosity: 'morris' (Morris et al. 1997), 'full' (Morris + two-loop transposed-gradient
+            term: div(2 mu D), transmits the full Newtonian stress at boundaries; see
+            equations.py), 'strain_rate' (thesis 5-16/5-17) or 'none'.
         av_alpha, av_beta: Monaghan artificial viscosity (5-19), 0 = off.
         xsph_eps: XSPH factor (5-28), 0 = off.
         body_force: acceleration on fluid particles [m/s^2], length d (gravity or a driving force).

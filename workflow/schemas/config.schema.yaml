@@ -93,7 +93,7 @@ $defs:
           reynolds: {$ref: "#/$defs/positive",
                      description: "density scaling: rho = Re mu / (rate_yy W H)"}
           bulk_over_stress: {type: number, minimum: 1, description: "rho c0^2 / sigma_diff"}
-          viscosity_model: {enum: [morris, strain_rate]}
+          viscosity_model: {enum: [morris, full, strain_rate]}
           dt_factor: {type: number, exclusiveMinimum: 0, maximum: 1}
           band_every: {type: integer, minimum: 1}
           boundary_velocity: {enum: [noslip, wall], description: "viscous velocity of DEM rows"}
