@@ -31,6 +31,7 @@ include: "workflow/rules/packing.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/bench_sph.smk"
 
 
 rule all:

@@ -2,11 +2,7 @@
 # extremes, scaling with N, and the neighbour-strategy measurement. Not part of `all`:
 #   snakemake --cores 2 sph_benchmarks
 # The machine should be otherwise idle for meaningful timings (the rules take both cores).
-import sys
-from pathlib import Path
-
 SPH_BENCH = Path(workflow.basedir) / "benchmarks/sph"
-SPH_PY = sys.executable
 PYSPH_VENV = Path(workflow.basedir) / ".venv-pysph"
 
 
@@ -48,12 +44,13 @@ rule sph_poiseuille_bench:
         png="results/benchmarks/sph_poiseuille.png",
     params:
         script=SPH_BENCH / "poiseuille_bench.py",
+        py=PY,
         pysph=PYSPH_VENV / "bin/python",
     log:
         "results/benchmarks/sph_poiseuille.log",
     threads: 2
     shell:
-        "{SPH_PY} {params.script} --out {output.csv} --png {output.png}"
+        "{params.py} {params.script} --out {output.csv} --png {output.png}"
         " --pysph-python {params.pysph} > {log} 2>&1"
 
 
@@ -62,11 +59,12 @@ rule sph_extremes_bench:
         "results/benchmarks/sph_extremes.csv",
     params:
         script=SPH_BENCH / "extremes_bench.py",
+        py=PY,
     log:
         "results/benchmarks/sph_extremes.log",
     threads: 2
     shell:
-        "{SPH_PY} {params.script} --out {output} > {log} 2>&1"
+        "{params.py} {params.script} --out {output} > {log} 2>&1"
 
 
 rule sph_scaling_bench:
@@ -75,11 +73,12 @@ rule sph_scaling_bench:
         summary="results/benchmarks/sph_scaling_summary.json",
     params:
         script=SPH_BENCH / "scaling_bench.py",
+        py=PY,
     log:
         "results/benchmarks/sph_scaling.log",
     threads: 2
     shell:
-        "{SPH_PY} {params.script} --out {output.csv} > {log} 2>&1"
+        "{params.py} {params.script} --out {output.csv} > {log} 2>&1"
 
 
 rule sph_neighbour_strategy:
@@ -87,11 +86,12 @@ rule sph_neighbour_strategy:
         "results/benchmarks/sph_neighbour_strategy.csv",
     params:
         script=SPH_BENCH / "neighbour_strategy.py",
+        py=PY,
     log:
         "results/benchmarks/sph_neighbour_strategy.log",
     threads: 2
     shell:
-        "{SPH_PY} {params.script} --out {output} > {log} 2>&1"
+        "{params.py} {params.script} --out {output} > {log} 2>&1"
 
 
 rule sph_benchmarks:
