@@ -48,8 +48,14 @@ def peak(curve: pd.DataFrame) -> dict:
     r = modulus_and_peak(curve)
     st = curve["stress"].to_numpy()
     i = int(np.argmax(st))
-    # a peak counts only if the stress fell by 5 % after it (else the run ended too early)
-    r["peak_reached"] = bool(i < len(st) - 1 and st[-1] < 0.95 * st[i])
+    # failure counts if the stress fell by 2 % after its maximum, or ended on a plateau (tangent
+    # modulus over the last 10 % of rows below 10 % of the initial modulus); else the run ended
+    # before failure and its last value is only a lower bound
+    tail = curve.iloc[-max(3, len(curve) // 10):]
+    slope_end = float(np.polyfit(tail["strain"], tail["stress"], 1)[0]) if len(tail) >= 3 else 0
+    drop = i < len(st) - 1 and st[-1] < 0.98 * st[i]
+    plateau = np.isfinite(r["young_modulus"]) and slope_end < 0.1 * abs(r["young_modulus"])
+    r["peak_reached"] = bool(drop or plateau)
     if "sigma_3" in curve:
         # confinement at failure: mean over the 10 % of rows before the peak (wall inertia)
         lo = max(0, i - max(1, len(curve) // 10))

@@ -58,11 +58,8 @@ rule calibration_table:
         "results/calibration/materials.csv",
     log:
         "results/calibration/materials.log",
-    run:
-        import pandas as pd
-
-        pd.concat([pd.read_csv(p) for p in input.parts]).to_csv(output[0], index=False)
-        Path(log[0]).write_text(f"{len(input.parts)} parts\n")
+    script:
+        "../scripts/calibration_table.py"
 
 
 # Issue 4 item 6: our runner's overhead against bare YADE, 20k bonded particles, 1 and 2 threads
