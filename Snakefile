@@ -31,10 +31,19 @@ include: "workflow/rules/packing.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/calibration.smk"
+include: "workflow/rules/ch6_pure_shear.smk"
 include: "workflow/rules/bench_sph.smk"
 
 
 rule all:
+    # every chapter's figures and tables at the chosen preset (benchmarks are separate targets:
+    # sph_benchmarks, results/benchmarks/dem_overhead.csv, results/benchmarks/coupling.csv)
     default_target: True
     input:
-        [f"results/figures/{sc['figure']}.png" for sc in config["scenes"].values() if "figure" in sc],
+        [f"results/figures/{sc['figure']}.png" for sc in config["scenes"].values()
+         if sc["family"] == "bonded_compression" and "figure" in sc],
+        "results/calibration/materials.csv",
+        "results/tables/viscosity_6_3.csv",
+        "results/figures/fig_6_6.png",
+        "results/figures/fig_6_7.png",

@@ -305,3 +305,14 @@ def figure_scenes(config: dict, family: str) -> dict[str, str]:
         for s, sc in config["scenes"].items()
         if sc["family"] == family and "figure" in sc
     }
+
+
+def family_run_files(runs: dict, family: str, name: str) -> list[str]:
+    """``results/runs/<scene>/<variant>/<name>`` of every resolved run of ``family``."""
+    return [f"results/runs/{s}/{v}/{name}" for (s, v), spec in runs.items()
+            if spec["family"] == family]
+
+
+def scene_run_files(scene: str, variants, name: str) -> list[str]:
+    """``results/runs/<scene>/<variant>/<name>`` for the given variants."""
+    return [f"results/runs/{scene}/{v}/{name}" for v in variants]

@@ -3,20 +3,15 @@
 # Include from the Snakefile after simulate.smk:  include: "workflow/rules/calibration.smk"
 
 
-def _family_runs(family, name):
-    return [f"results/runs/{s}/{v}/{name}" for (s, v), spec in RUNS.items()
-            if spec["family"] == family]
-
-
 localrules:
     calibration_table,
 
 
 rule calibration_viscous:
     input:
-        specs=_family_runs("viscous_pure_shear", "spec.json"),
-        metas=_family_runs("viscous_pure_shear", "meta.json"),
-        series=_family_runs("viscous_pure_shear", "timeseries.csv"),
+        specs=specs.family_run_files(RUNS, "viscous_pure_shear", "spec.json"),
+        metas=specs.family_run_files(RUNS, "viscous_pure_shear", "meta.json"),
+        series=specs.family_run_files(RUNS, "viscous_pure_shear", "timeseries.csv"),
     output:
         runs="results/calibration/viscous_runs.csv",
         rows="results/calibration/parts/viscous.csv",
@@ -32,12 +27,12 @@ rule calibration_viscous:
 
 rule calibration_bonded:
     input:
-        t_specs=_family_runs("bonded_tension", "spec.json"),
-        t_metas=_family_runs("bonded_tension", "meta.json"),
-        t_series=_family_runs("bonded_tension", "timeseries.csv"),
-        b_specs=_family_runs("bonded_biaxial", "spec.json"),
-        b_metas=_family_runs("bonded_biaxial", "meta.json"),
-        b_series=_family_runs("bonded_biaxial", "timeseries.csv"),
+        t_specs=specs.family_run_files(RUNS, "bonded_tension", "spec.json"),
+        t_metas=specs.family_run_files(RUNS, "bonded_tension", "meta.json"),
+        t_series=specs.family_run_files(RUNS, "bonded_tension", "timeseries.csv"),
+        b_specs=specs.family_run_files(RUNS, "bonded_biaxial", "spec.json"),
+        b_metas=specs.family_run_files(RUNS, "bonded_biaxial", "meta.json"),
+        b_series=specs.family_run_files(RUNS, "bonded_biaxial", "timeseries.csv"),
     output:
         runs="results/calibration/bonded_runs.csv",
         rows="results/calibration/parts/bonded.csv",
@@ -70,6 +65,7 @@ rule dem_overhead:
     params:
         script=ROOT / "yade_scripts/bench_overhead.py",
         steps=300,
+        py=PY,
     log:
         "results/benchmarks/dem_overhead.log",
     threads: 2
@@ -77,5 +73,5 @@ rule dem_overhead:
         mem_mb=4000,
         runtime=60,
     shell:
-        "rm -f {output}; for t in 1 2; do OMP_NUM_THREADS=$t {PY} {params.script} --threads $t"
+        "rm -f {output}; for t in 1 2; do OMP_NUM_THREADS=$t {params.py} {params.script} --threads $t"
         " --steps {params.steps} --out {output} >> {log} 2>&1; done"

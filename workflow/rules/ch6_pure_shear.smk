@@ -7,10 +7,6 @@ CH6 = "ch6_pure_shear"
 CH6_VARIANTS = specs.preset_variants(config, CH6, PRESET)
 
 
-def _ch6(name):
-    return [f"results/runs/{CH6}/{v}/{name}" for v in CH6_VARIANTS]
-
-
 localrules:
     ch6_viscosity_table,
     fig_6_6,
@@ -19,8 +15,8 @@ localrules:
 
 rule ch6_viscosity_table:
     input:
-        metas=_ch6("meta.json"),
-        series=_ch6("timeseries.csv"),
+        metas=specs.scene_run_files(CH6, CH6_VARIANTS, "meta.json"),
+        series=specs.scene_run_files(CH6, CH6_VARIANTS, "timeseries.csv"),
     output:
         runs="results/tables/pure_shear_6_3_runs.csv",
         table="results/tables/viscosity_6_3.csv",
@@ -33,7 +29,7 @@ rule ch6_viscosity_table:
 rule fig_6_6:
     input:
         runs="results/tables/pure_shear_6_3_runs.csv",
-        series=_ch6("timeseries.csv"),
+        series=specs.scene_run_files(CH6, CH6_VARIANTS, "timeseries.csv"),
     output:
         "results/figures/fig_6_6.png",
     params:
