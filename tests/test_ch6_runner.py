@@ -39,7 +39,8 @@ def run(spec, out):
 
 
 def test_coupled_scene_runs_and_measures_viscosity(tmp_path):
-    spec = smoke_spec()
+    # pinned to Morris (config.yaml now uses "full"): this test documents Morris's deficit
+    spec = smoke_spec(**{"fluid.viscosity_model": "morris"})
     r = run(spec, tmp_path / "a")
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
     meta = json.loads((tmp_path / "a" / "meta.json").read_text())
