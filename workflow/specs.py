@@ -78,11 +78,17 @@ def sph_pure_shear_plan(spec: dict) -> dict:
     sigma_diff = 4 mu |d eps_yy/dt| = 2 mu d(eps_xx - eps_yy)/dt): rate_yy = sigma_diff/(4 mu).
     Density: ``fluid.density`` [kg/m^3] if given (1000 = the thesis, no scaling), else density
     (mass) scaling to the block Reynolds number ``fluid.reynolds`` = rho rate_yy W H / mu.
-    Sound speed from the bulk modulus K = bulk_over_stress x sigma_diff = rho c0^2 (density
-    varies by ~1/bulk_over_stress). dt = dt_factor x min(CFL 0.25 h/(c0 + u), viscous
-    0.125 h^2 rho/mu): the limits of sph_plugin.timestep (Morris 1997), checked against it by
-    the family. Steps: the ramp costs half its length, then final_strain of eps_xx - eps_yy at
-    2 rate_yy.
+    Sound speed from the bulk modulus K = rho c0^2 = bulk_over_stress x the largest stress in
+    the block, max(sigma_diff, mean_stress + sigma_diff/2) (density varies by
+    ~1/bulk_over_stress). The absolute pressure counts, not only the differential stress: the
+    mean stress is carried as background pressure, and a particle whose kernel is not filled
+    (the corners, where two boundary groups meet) feels a net force ~ p/rho that its density
+    change p/K must balance. With K = 100 sigma_diff, mean stress 25 sigma_diff (quick case
+    mu1000_s40) gave p/K = 0.25 and the bottom-left corner particle lost 20 % of its density
+    (the guard stopped the run at eps = 0.098); with this K, 0.9 %.
+    dt = dt_factor x min(CFL 0.25 h/(c0 + u), viscous 0.125 h^2 rho/mu): the limits of
+    sph_plugin.timestep (Morris 1997), checked against it by the family. Steps: the ramp
+    costs half its length, then final_strain of eps_xx - eps_yy at 2 rate_yy.
     """
     b, f, ld = spec["block"], spec["fluid"], spec["loading"]
     width = float(b["width"])
@@ -99,7 +105,7 @@ def sph_pure_shear_plan(spec: dict) -> dict:
     else:
         rho = f["reynolds"] * mu / (rate_yy * width * height)
         scaling = "reynolds"
-    bulk = f["bulk_over_stress"] * sd
+    bulk = f["bulk_over_stress"] * max(sd, float(ld["mean_stress"]) + 0.5 * sd)
     c0 = math.sqrt(bulk / rho)
     u = rate_yy * max(width, height)
     lim = {"cfl": 0.25 * h / (c0 + u), "viscous": 0.125 * h * h * rho / mu}

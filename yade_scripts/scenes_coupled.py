@@ -34,7 +34,8 @@ SPH code (the imports are inside the functions that build the coupled scene).
   fluid in plane-strain pure shear sigma_diff = 2 mu d(eps_xx - eps_yy)/dt = 4 mu |d eps_yy/dt|.
 
 Scaling: ``workflow.specs.sph_pure_shear_plan`` (density scaling to a block Reynolds number,
-sound speed from a bulk modulus of ``bulk_over_stress x sigma_diff``); a plan needing more than
+sound speed from a bulk modulus of ``bulk_over_stress x max(sigma_diff, mean_stress +
+sigma_diff/2)``); a plan needing more than
 ``run.max_steps`` is refused before anything runs (exit code 2) with the estimated steps.
 """
 
@@ -356,10 +357,12 @@ class PureShearStepper:
         x, v, rho = br.state.x[:n], br.state.v[:n], br.state.rho[:n]
         if not (np.isfinite(x).all() and np.isfinite(v).all() and np.isfinite(rho).all()):
             raise CoupledDiverged(f"non-finite fluid state at step {self.step_count}")
-        dev = float(np.abs(rho / self.plan["rho"] - 1.0).max())
-        if dev > 0.2:
-            raise CoupledDiverged(f"fluid density deviates by {dev:.2f} from rho0 at step "
-                                  f"{self.step_count}")
+        rel = np.abs(rho / self.plan["rho"] - 1.0)
+        i = int(np.argmax(rel))
+        if rel[i] > 0.2:
+            raise CoupledDiverged(f"fluid density deviates by {rel[i]:.2f} from rho0 at step "
+                                  f"{self.step_count}: fluid particle {i} at x = "
+                                  f"({x[i, 0]:.4g}, {x[i, 1]:.4g}) m")
         lo, hi = br.lo, br.lo + br.box
         if (x < lo).any() or (x > hi).any():
             raise CoupledDiverged(f"a fluid particle left the SPH domain at step "

@@ -92,7 +92,7 @@ $defs:
           density: {$ref: "#/$defs/positive", description: "rho0 [kg/m^3] (thesis 1000)"}
           reynolds: {$ref: "#/$defs/positive",
                      description: "density scaling: rho = Re mu / (rate_yy W H)"}
-          bulk_over_stress: {type: number, minimum: 1, description: "rho c0^2 / sigma_diff"}
+          bulk_over_stress: {type: number, minimum: 1, description: "rho c0^2 / max(sigma_diff, mean_stress + sigma_diff/2)"}
           viscosity_model: {enum: [morris, full, strain_rate]}
           dt_factor: {type: number, exclusiveMinimum: 0, maximum: 1}
           band_every: {type: integer, minimum: 1}
