@@ -189,3 +189,157 @@ scenes:
       mu3000_s100: {fluid: {viscosity: 3000.0}, loading: {differential_stress: 100.0, mean_stress: 400.0}}
       mu3000_s200: {fluid: {viscosity: 3000.0}, loading: {differential_stress: 200.0, mean_stress: 800.0}}
       mu3000_s300: {fluid: {viscosity: 3000.0}, loading: {differential_stress: 300.0, mean_stress: 1000.0}}
+
+  # Issue 6 / thesis ch. 7: oblique boudinage under pure shear, "ductile matrix" setup (DEM only,
+  # model units; yade_scripts/scenes_ch7.py). A brittle bonded layer (BrittleBeam-analogue,
+  # micro cohesion `material.cohesion`, tan phi 0.6) dipping `geometry.dip` degrees down to the
+  # right through the centre of a quasi-viscous matrix (alpha 0.1, k 1, rotational damping 0.01).
+  # Side walls move apart (each at W eps_d: strain_rate = 2 eps_d = 4e-5 in the thesis, ramp
+  # t0..t1); top/bottom walls push with confining_stress (the thesis's confining force f) x the
+  # current side-wall distance. Steps from final_strain (thesis nt formula). dt = dt_factor x
+  # r_min sqrt(density/young): 0.05 x 0.2 = 0.01 at density 1 (the thesis's ductile dt 0.04 is
+  # above our critical estimate 0.014 of the BrittleBeam bond rotation of r = 0.2 discs).
+  # Presets: paper = the thesis's sizes (~180k particles, 800 x 250, layer 20 thick; eps_final
+  # is not in the text: 0.5 assumed). quick = 1/10 size (80 x 24, layer 4 thick, ~1.75k discs),
+  # mass scaling x16 (density 16 -> dt 0.04, the thesis's dt) and 6.25x faster loading
+  # (strain_rate 2.5e-4 instead of 4e-5), final strain 0.25: ~75 s per run on one core, the
+  # whole chapter (30 runs) in ~20-30 min on 2 cores. Faster loading raises the matrix's viscous
+  # stress 6.25x relative to the layer strength (changes the physics: see docs/results/ch7).
+  # smoke = CI: 40 x 14, ~500 discs, 0.05 strain at 1e-3.
+  ch7_structure:
+    # Figs 7-5 .. 7-8: structure type vs cohesion c and confining force f (dip 10, open ends)
+    family: boudinage_pure_shear
+    base: &ch7_base
+      seed: 1
+      packing: {width: 800.0, height: 250.0, r_min: 0.2, r_max: 1.0}
+      geometry: {dip: 10.0, thickness: 20.0, ends: open}
+      material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.1, tan_phi: 0.6,
+                 bond_detection_factor: 1.05, bond_model: brittle_beam, stiffness: 1.0,
+                 viscosity: 0.1, cutoff: 1.0, rot_damping: 0.01, layer_double: true}
+      loading: {strain_rate: 4.0e-5, t0: 5000, t1: 10000, confining_stress: 0.01,
+                wall_mass: 10.0, final_strain: 0.5}
+      run: {steps: 1, dt_factor: 0.05, newton_damping: 0.0, record_every: 500,
+            events_every: 500, snapshot_every: 25000, vtk_every: 0, checkpoint_every: 100000,
+            keep_checkpoints: 1, progress_seconds: 60, max_steps: 3000000, max_wall_s: 172800}
+      guards: {max_speed: 1.0}
+    presets: &ch7_presets
+      smoke:
+        packing: {width: 40.0, height: 14.0}
+        geometry: {thickness: 3.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 1.0e-3, t0: 100, t1: 200, final_strain: 0.05}
+        run: {record_every: 50, events_every: 50, snapshot_every: 350, checkpoint_every: 0,
+              progress_seconds: 5}
+      quick:
+        packing: {width: 80.0, height: 24.0}
+        geometry: {thickness: 4.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 2.5e-4, t0: 500, t1: 1000, final_strain: 0.25}
+        run: {record_every: 100, events_every: 100, snapshot_every: 1720, checkpoint_every: 0,
+              progress_seconds: 30}
+      paper: {}
+    preset_variants:
+      smoke: [c0.15_f0.01]
+    variants:
+      c0.1_f0.015: {material: {cohesion: 0.1}, loading: {confining_stress: 0.015}}
+      c0.1_f0.01: {material: {cohesion: 0.1}, loading: {confining_stress: 0.01}}
+      c0.15_f0.01: {material: {cohesion: 0.15}, loading: {confining_stress: 0.01}}
+
+  ch7_cohesion:
+    # Figs 7-10, 7-11, Table 7-4 (cohesion part): c = 0.002, 0.005, 0.075, 0.1 x 3 packing
+    # seeds. The thesis's layer is 80 wide in a larger model (1500 x 430 read from Fig 7-9; the
+    # confining force of the series is not in the text: 0.01 assumed). quick: layer 6 of 24.
+    family: boudinage_pure_shear
+    base:
+      <<: *ch7_base
+      packing: {width: 1500.0, height: 430.0, r_min: 0.2, r_max: 1.0}
+      geometry: {dip: 10.0, thickness: 80.0, ends: open}
+    presets:
+      <<: *ch7_presets
+      smoke:
+        packing: {width: 40.0, height: 14.0}
+        geometry: {thickness: 4.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 1.0e-3, t0: 100, t1: 200, final_strain: 0.05}
+        run: {record_every: 50, events_every: 50, snapshot_every: 350, checkpoint_every: 0,
+              progress_seconds: 5}
+      quick:
+        packing: {width: 80.0, height: 24.0}
+        geometry: {thickness: 6.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 2.5e-4, t0: 500, t1: 1000, final_strain: 0.25}
+        run: {record_every: 100, events_every: 100, snapshot_every: 1720, checkpoint_every: 0,
+              progress_seconds: 30}
+    preset_variants:
+      smoke: [c0.002.s1]
+    variants:
+      c0.002.s1: {seed: 1, material: {cohesion: 0.002}}
+      c0.005.s1: {seed: 1, material: {cohesion: 0.005}}
+      c0.075.s1: {seed: 1, material: {cohesion: 0.075}}
+      c0.1.s1: {seed: 1, material: {cohesion: 0.1}}
+      c0.002.s2: {seed: 2, material: {cohesion: 0.002}}
+      c0.005.s2: {seed: 2, material: {cohesion: 0.005}}
+      c0.075.s2: {seed: 2, material: {cohesion: 0.075}}
+      c0.1.s2: {seed: 2, material: {cohesion: 0.1}}
+      c0.002.s3: {seed: 3, material: {cohesion: 0.002}}
+      c0.005.s3: {seed: 3, material: {cohesion: 0.005}}
+      c0.075.s3: {seed: 3, material: {cohesion: 0.075}}
+      c0.1.s3: {seed: 3, material: {cohesion: 0.1}}
+
+  ch7_rotation:
+    # Figs 7-20, 7-21, Table 7-4 (dip part): block rotation for c = 0.01 (3 seeds) and 0.015
+    # at dip 5, 10, 15 degrees, open ends.
+    family: boudinage_pure_shear
+    base:
+      <<: *ch7_base
+      material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.01, tan_phi: 0.6,
+                 bond_detection_factor: 1.05, bond_model: brittle_beam, stiffness: 1.0,
+                 viscosity: 0.1, cutoff: 1.0, rot_damping: 0.01, layer_double: true}
+    presets: *ch7_presets
+    preset_variants:
+      smoke: [c0.01_d10.s1]
+    variants:
+      c0.01_d5.s1: {seed: 1, geometry: {dip: 5.0}}
+      c0.01_d10.s1: {seed: 1, geometry: {dip: 10.0}}
+      c0.01_d15.s1: {seed: 1, geometry: {dip: 15.0}}
+      c0.01_d5.s2: {seed: 2, geometry: {dip: 5.0}}
+      c0.01_d10.s2: {seed: 2, geometry: {dip: 10.0}}
+      c0.01_d15.s2: {seed: 2, geometry: {dip: 15.0}}
+      c0.01_d5.s3: {seed: 3, geometry: {dip: 5.0}}
+      c0.01_d10.s3: {seed: 3, geometry: {dip: 10.0}}
+      c0.01_d15.s3: {seed: 3, geometry: {dip: 15.0}}
+      c0.015_d5.s1: {seed: 1, geometry: {dip: 5.0}, material: {cohesion: 0.015}}
+      c0.015_d10.s1: {seed: 1, geometry: {dip: 10.0}, material: {cohesion: 0.015}}
+      c0.015_d15.s1: {seed: 1, geometry: {dip: 15.0}, material: {cohesion: 0.015}}
+
+  ch7_ends:
+    # Fig 7-22: layer ends (c = 0.01, dip 10); welded layers are 0.8 of the model width long
+    family: boudinage_pure_shear
+    base:
+      <<: *ch7_base
+      material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.01, tan_phi: 0.6,
+                 bond_detection_factor: 1.05, bond_model: brittle_beam, stiffness: 1.0,
+                 viscosity: 0.1, cutoff: 1.0, rot_damping: 0.01, layer_double: true}
+      geometry: {dip: 10.0, thickness: 20.0, ends: open, length: 640.0}
+    presets:
+      <<: *ch7_presets
+      smoke:
+        packing: {width: 40.0, height: 14.0}
+        geometry: {thickness: 3.0, length: 32.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 1.0e-3, t0: 100, t1: 200, final_strain: 0.05}
+        run: {record_every: 50, events_every: 50, snapshot_every: 350, checkpoint_every: 0,
+              progress_seconds: 5}
+      quick:
+        packing: {width: 80.0, height: 24.0}
+        geometry: {thickness: 4.0, length: 64.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 2.5e-4, t0: 500, t1: 1000, final_strain: 0.25}
+        run: {record_every: 100, events_every: 100, snapshot_every: 1720, checkpoint_every: 0,
+              progress_seconds: 30}
+    preset_variants:
+      smoke: [square_welded]
+    variants:
+      open: {geometry: {ends: open}}
+      round_welded: {geometry: {ends: round_welded}}
+      square_welded: {geometry: {ends: square_welded}}

@@ -62,6 +62,13 @@ REQUIRED_BY_FAMILY["sph_pure_shear"] = {
     "run": [k for k in REQUIRED["run"] if k not in ("dt_factor", "newton_damping")],
     "guards": REQUIRED["guards"],
 }
+# chapter 7 (issue 6): brittle bonded layer in the quasi-viscous matrix (scenes_ch7.py)
+REQUIRED_BY_FAMILY["boudinage_pure_shear"] = {
+    **REQUIRED,
+    "geometry": ["dip", "thickness", "ends"],
+    "material": REQUIRED["material"] + ["stiffness", "viscosity"],
+    "loading": ["strain_rate", "t0", "t1", "confining_stress", "final_strain"],
+}
 # families whose step budget the runner checks itself (refusal with the estimated steps)
 RUNNER_CHECKS_STEPS = {"sph_pure_shear"}
 
@@ -322,3 +329,9 @@ def family_run_files(runs: dict, family: str, name: str) -> list[str]:
 def scene_run_files(scene: str, variants, name: str) -> list[str]:
     """``results/runs/<scene>/<variant>/<name>`` for the given variants."""
     return [f"results/runs/{scene}/{v}/{name}" for v in variants]
+
+
+# chapter 7 figures (issue 6): structure-type variant shown by Figs 7-6..7-8, cohesion prefix of
+# the rotation variants of Figs 7-20/7-21
+CH7_EVOLUTION = {"06": "c0.1_f0.015", "07": "c0.1_f0.01", "08": "c0.15_f0.01"}
+CH7_ROTATION = {"20": "c0.01_", "21": "c0.015_"}

@@ -240,3 +240,6 @@ FAMILIES = {
 from yade_scripts.scenes_coupled import FAMILIES_COUPLED  # noqa: E402
 
 FAMILIES.update(FAMILIES_COUPLED)
+from yade_scripts.scenes_ch7 import FAMILIES_CH7  # noqa: E402 - chapter 7 (issue 6)
+
+FAMILIES.update(FAMILIES_CH7)

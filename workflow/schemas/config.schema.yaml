@@ -32,7 +32,7 @@ $defs:
       family:
         description: how the scene is built (yade_scripts/scenes.py FAMILIES)
         enum: [bonded_compression, viscous_pure_shear, bonded_biaxial, bonded_tension,
-               sph_pure_shear]
+               sph_pure_shear, boudinage_pure_shear]
       figure: {type: string, pattern: "^[A-Za-z0-9_]+$"}
       base: {$ref: "#/$defs/sceneParams"}
       presets:
@@ -124,6 +124,8 @@ $defs:
           rot_damping: {$ref: "#/$defs/nonneg", description: "rotational damping gamma (1/time)"}
           bond_model: {enum: [yade_scaled, brittle_beam], description: "bond constants"}
           bond_detection_factor: {type: number, minimum: 1.0, maximum: 1.5}
+          layer_double: {type: boolean,
+                         description: "ch. 7: layer-layer pairs get twice the matrix forces"}
       loading:
         type: object
         additionalProperties: false

@@ -1,0 +1,180 @@
+# Issue 6 (thesis ch. 7): oblique boudinage under pure shear, ductile matrix (DEM only).
+# Include from the Snakefile after simulate.smk and calibration.smk:
+#   include: "workflow/rules/ch7.smk"
+# Runs are the `simulate` rule's (scenes ch7_*, variants of the preset); per-run analysis tables
+# in results/tables/ch7/<scene>/<variant>/, chapter tables, claims and figures fig_7_NN.png.
+
+CH7_SCENES = ["ch7_structure", "ch7_cohesion", "ch7_rotation", "ch7_ends"]
+CH7_VARIANTS = {s: specs.preset_variants(config, s, PRESET) for s in CH7_SCENES}
+CH7_RUNS = [(s, v) for s in CH7_SCENES for v in CH7_VARIANTS[s]]
+CH7_T = "results/tables/ch7/{scene}/{variant}"
+
+
+localrules:
+    ch7,
+
+
+rule ch7:
+    # everything of chapter 7 at the chosen preset
+    input:
+        "results/claims/ch7.csv",
+        "results/tables/table_7_4.csv",
+        "results/tables/ch7_cost.csv",
+        "results/figures/fig_7_05.png",
+        "results/figures/fig_7_10.png",
+        "results/figures/fig_7_11.png",
+        "results/figures/fig_7_16.png",
+        "results/figures/fig_7_20.png",
+        "results/figures/fig_7_22.png",
+        [f"results/figures/fig_7_{n:02d}.png" for n in (6, 7, 8)
+         if PRESET != "smoke"],
+        ["results/figures/fig_7_21.png"] if PRESET != "smoke" else [],
+
+
+rule ch7_run_analysis:
+    input:
+        meta="results/runs/{scene}/{variant}/meta.json",
+        events="results/runs/{scene}/{variant}/events.csv",
+        series="results/runs/{scene}/{variant}/timeseries.csv",
+    output:
+        summary=CH7_T + "/summary.json",
+        traces=CH7_T + "/traces.csv",
+        blocks=CH7_T + "/blocks.csv",
+        rotation=CH7_T + "/rotation.csv",
+    wildcard_constraints:
+        scene="ch7_[a-z]+",
+    log:
+        CH7_T + "/analysis.log",
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    script:
+        "../scripts/ch7_run_analysis.py"
+
+
+rule ch7_tables:
+    input:
+        summaries=[CH7_T.format(scene=s, variant=v) + "/summary.json" for s, v in CH7_RUNS],
+        blocks=[CH7_T.format(scene=s, variant=v) + "/blocks.csv" for s, v in CH7_RUNS],
+    output:
+        runs="results/tables/ch7_runs.csv",
+        table_7_4="results/tables/table_7_4.csv",
+        cost="results/tables/ch7_cost.csv",
+        claims="results/claims/ch7.csv",
+    log:
+        "results/tables/ch7_tables.log",
+    script:
+        "../scripts/ch7_tables.py"
+
+
+rule fig_7_05:
+    # structure types side by side (final states)
+    input:
+        metas=specs.scene_run_files("ch7_structure", CH7_VARIANTS["ch7_structure"], "meta.json"),
+    output:
+        "results/figures/fig_7_05.png",
+    params:
+        mode="final",
+        title="Fig 7-5: boudin structures vs cohesion c and confining force f",
+    log:
+        "results/figures/fig_7_05.log",
+    script:
+        "../scripts/ch7_fig_states.py"
+
+
+rule fig_7_06_08:
+    # evolution of one structure type: 7-6 pinch-and-swell, 7-7 drawn, 7-8 torn
+    input:
+        metas=lambda wc: [f"results/runs/ch7_structure/{specs.CH7_EVOLUTION[wc.n]}/meta.json"],
+    output:
+        "results/figures/fig_7_{n}.png",
+    wildcard_constraints:
+        n="0[678]",
+    params:
+        mode="evolution",
+        title=lambda wc: f"Fig 7-{int(wc.n)}: evolution of {specs.CH7_EVOLUTION[wc.n]}",
+    log:
+        "results/figures/fig_7_{n}.log",
+    script:
+        "../scripts/ch7_fig_states.py"
+
+
+rule fig_7_10:
+    input:
+        metas=[f"results/runs/ch7_cohesion/{v}/meta.json" for v in CH7_VARIANTS["ch7_cohesion"]
+               if v.endswith(".s1")],
+    output:
+        "results/figures/fig_7_10.png",
+    params:
+        mode="final",
+        title="Fig 7-10: final stages vs layer cohesion (seed 1)",
+    log:
+        "results/figures/fig_7_10.log",
+    script:
+        "../scripts/ch7_fig_states.py"
+
+
+rule fig_7_11:
+    input:
+        runs="results/tables/ch7_runs.csv",
+        materials="results/calibration/materials.csv",
+        example=f"results/runs/ch7_cohesion/{CH7_VARIANTS['ch7_cohesion'][0]}/meta.json",
+    output:
+        "results/figures/fig_7_11.png",
+    params:
+        scene="ch7_cohesion",
+        title="Fig 7-11: Mohr circles of the cohesion series",
+        preset_note="materials.csv",
+    log:
+        "results/figures/fig_7_11.log",
+    script:
+        "../scripts/ch7_fig_mohr.py"
+
+
+rule fig_7_16:
+    input:
+        traces=[CH7_T.format(scene=s, variant=v) + "/traces.csv" for s, v in CH7_RUNS],
+        example=f"results/runs/ch7_rotation/{CH7_VARIANTS['ch7_rotation'][0]}/meta.json",
+    output:
+        "results/figures/fig_7_16.png",
+    params:
+        title="Fig 7-16: fracture orientation in the ductile matrix (all ch. 7 runs)",
+    log:
+        "results/figures/fig_7_16.log",
+    script:
+        "../scripts/ch7_fig_fractures.py"
+
+
+rule fig_7_20_21:
+    # 7-20: c = 0.01, 7-21: c = 0.015; dips 5, 10, 15, seed 1
+    input:
+        rotation=lambda wc: [CH7_T.format(scene="ch7_rotation", variant=v) + "/rotation.csv"
+                             for v in CH7_VARIANTS["ch7_rotation"]
+                             if v.startswith(specs.CH7_ROTATION[wc.n]) and v.endswith(".s1")],
+        metas=lambda wc: [f"results/runs/ch7_rotation/{v}/meta.json"
+                          for v in CH7_VARIANTS["ch7_rotation"]
+                          if v.startswith(specs.CH7_ROTATION[wc.n]) and v.endswith(".s1")],
+    output:
+        "results/figures/fig_7_{n}.png",
+    wildcard_constraints:
+        n="2[01]",
+    params:
+        title=lambda wc: f"Fig 7-{wc.n}: block rotation, {specs.CH7_ROTATION[wc.n]}",
+    log:
+        "results/figures/fig_7_{n}.log",
+    script:
+        "../scripts/ch7_fig_rotation.py"
+
+
+rule fig_7_22:
+    input:
+        metas=specs.scene_run_files("ch7_ends", CH7_VARIANTS["ch7_ends"], "meta.json"),
+    output:
+        "results/figures/fig_7_22.png",
+    params:
+        mode="final",
+        title="Fig 7-22: layer ends (open, round welded, square welded)",
+    log:
+        "results/figures/fig_7_22.log",
+    script:
+        "../scripts/ch7_fig_states.py"

@@ -1,0 +1,211 @@
+"""Chapter 7 scene family (issue 6): oblique boudinage under pure shear, DEM only, model units.
+Registered into ``scenes.FAMILIES``.
+
+``boudinage_pure_shear`` - the thesis's "ductile matrix" setup (ch. 7.2, appendix script):
+
+* a packing of the rectangle [0, W] x [0, H]; the discs inside an oblique layer
+  (``geometry``: ``dip`` in degrees, the layer dipping *down to the right*, i.e. its direction is
+  ``-dip`` anticlockwise from +x; ``thickness``; ``length``; ``ends`` open / round_welded /
+  square_welded, :func:`yade_scripts.regions.oblique_layer`) through the model centre are the
+  brittle layer (tag 1), the others the matrix (tag 0);
+* layer discs: bonded ``CohFrictMat`` (BrittleBeam-analogue, ESyS 2D constants with
+  ``bond_model: brittle_beam``; micro cohesion ``material.cohesion``, tan phi 0.6); bonds only
+  between layer discs (made at the first step); after breaking, frictional contacts (mu = 0.6);
+* matrix: the quasi-viscous matrix (``NRotElastic`` k + ``LinearDashpot`` alpha, cutoff) in
+  numba (:class:`yade_scripts.materials.ViscousMatrixHook`). The hook acts on *every* pair of
+  discs, layer included (thesis: ``elastic1``/``dashpot1`` with tag mask 0 act on all pairs, so
+  the brittle layer is itself viscous, ../shared/docs/esys-to-yade.md); with
+  ``material.layer_double`` (default true) layer-layer pairs get twice the elastic and dashpot
+  force (the thesis's second group ``elastic2``/``dashpot2``). Deviation, stated: ESyS also
+  doubles layer-matrix pairs; our kernel doubles only pairs whose both discs are flagged.
+  YADE computes no matrix-matrix and no matrix-layer interaction (group masks below), only
+  layer-layer bonds/contacts and disc-wall contacts;
+* rotational damping ``material.rot_damping`` (thesis 0.01) on all discs
+  (:class:`yade_scripts.materials.RotationalDamping`); NewtonIntegrator damping 0;
+* walls (YADE boxes, frictionless, repulsive): left and right displacement-controlled, moving
+  apart at ``0.5 x loading.strain_rate x W0`` each after the linear ramp t0..t1 (thesis: each
+  wall at ``W eps_d`` with eps_d = 2e-5, so the engineering extension rate of the model is
+  ``strain_rate = 2 eps_d = 4e-5``); top and bottom force-controlled, each pushed with
+  ``loading.confining_stress`` (the thesis's confining force f) x the current distance of the
+  side walls, ramped in over the first t0 steps (thesis ``f = sig_n * length``). Deviation,
+  stated: the thesis's ductile setup has soft-bonded side walls in the script but "free elastic
+  walls" in the text; we use free frictionless walls.
+
+Time step: ``run.dt_factor x r_min sqrt(density / young)`` (``workflow.specs.scene_dt``), known
+before the run so ``loading.final_strain`` gives the step count (thesis nt formula); the runner
+refuses a dt above the critical estimate (bond rotation of the smallest discs is the limit:
+~0.07 r_min sqrt(rho/E)). Mass scaling = ``material.density`` > 1 (dt grows as sqrt(density)).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from workflow.specs import scene_dt
+from yade_scripts import controllers as ctl
+from yade_scripts import materials as mat
+from yade_scripts import regions
+
+# group masks: walls see everyone; layer and matrix never meet in YADE (the hook does those
+# pairs); matrix-matrix pairs are skipped by the collider's avoidSelfInteractionMask
+WALL_MASK = 0b110
+MATRIX_MASK = 0b010
+LAYER_MASK = 0b100
+AVOID_MASK = 0b010
+
+
+def layer_angle(spec) -> float:
+    """Direction of the layer, degrees anticlockwise from +x (the layer dips down to the right)."""
+    return -float(spec["geometry"]["dip"])
+
+
+def layer_mask(spec, pos) -> np.ndarray:
+    g = spec["geometry"]
+    w, h = spec["packing"]["width"], spec["packing"]["height"]
+    return regions.oblique_layer(pos, (0.5 * w, 0.5 * h), layer_angle(spec), g["thickness"],
+                                 g.get("length", np.inf), g.get("ends", "open"))
+
+
+def _engines():
+    from yade.wrapper import (
+        Bo1_Box_Aabb,
+        Bo1_Sphere_Aabb,
+        ForceResetter,
+        Ig2_Box_Sphere_ScGeom6D,
+        Ig2_Sphere_Sphere_ScGeom6D,
+        InsertionSortCollider,
+        InteractionLoop,
+        Ip2_CohFrictMat_CohFrictMat_CohFrictPhys,
+        Ip2_FrictMat_FrictMat_FrictPhys,
+        Law2_ScGeom6D_CohFrictPhys_CohesionMoment,
+        Law2_ScGeom_FrictPhys_CundallStrack,
+        NewtonIntegrator,
+    )
+
+    return [
+        ForceResetter(),
+        InsertionSortCollider([Bo1_Sphere_Aabb(aabbEnlargeFactor=1.0, label="bo1s"),
+                               Bo1_Box_Aabb()], avoidSelfInteractionMask=AVOID_MASK),
+        InteractionLoop(
+            [Ig2_Sphere_Sphere_ScGeom6D(interactionDetectionFactor=1.0, label="ig2s"),
+             Ig2_Box_Sphere_ScGeom6D()],
+            [Ip2_CohFrictMat_CohFrictMat_CohFrictPhys(setCohesionNow=True,
+                                                      setCohesionOnNewContacts=False,
+                                                      label="ip2coh"),
+             Ip2_FrictMat_FrictMat_FrictPhys()],
+            [Law2_ScGeom6D_CohFrictPhys_CohesionMoment(always_use_moment_law=True,
+                                                       label="law2coh"),
+             Law2_ScGeom_FrictPhys_CundallStrack()],
+        ),
+        NewtonIntegrator(damping=0.0, label="newton"),
+    ]
+
+
+def _set_detection(O, factor: float) -> None:
+    for e in O.engines:
+        name = type(e).__name__
+        if name == "InsertionSortCollider":
+            for f in e.boundDispatcher.functors:
+                if type(f).__name__ == "Bo1_Sphere_Aabb":
+                    f.aabbEnlargeFactor = factor
+        if name == "InteractionLoop":
+            for f in e.geomDispatcher.functors:
+                if type(f).__name__ == "Ig2_Sphere_Sphere_ScGeom6D":
+                    f.interactionDetectionFactor = factor
+
+
+def build_boudinage_pure_shear(spec, O, packing) -> dict:
+    from yade import utils
+
+    m, ld = spec["material"], spec["loading"]
+    w, h = spec["packing"]["width"], spec["packing"]["height"]
+    pos, rad = packing["pos"], packing["radius"]
+    is_layer = layer_mask(spec, pos)
+    bmat = mat.bonded_material(O, m["young"], m["poisson"], m["density"], m["cohesion"],
+                               m["tan_phi"], label="layer")
+    mmat = mat.matrix_material(O, m["young"])
+    wmat = mat.wall_material(O, m["young"])
+    pids = []
+    for (x, y), r, lay in zip(pos, rad, is_layer, strict=True):
+        b = utils.sphere((float(x), float(y), 0.0), float(r), material=bmat if lay else mmat)
+        b.state.blockedDOFs = "zXY"
+        mat.set_disc_mass(b, m["density"])
+        b.groupMask = LAYER_MASK if lay else MATRIX_MASK
+        pids.append(O.bodies.append(b))
+    rmax = float(np.max(rad))
+    t = rmax
+    wall_mass = ld.get("wall_mass", 10.0)
+    walls = {}
+    for name, c, half, dyn, axis in (
+        ("left", (-t, 0.5 * h, 0), (t, h, 4 * rmax), False, 0),
+        ("right", (w + t, 0.5 * h, 0), (t, h, 4 * rmax), False, 0),
+        ("bottom", (0.5 * w, -t, 0), (1.5 * w, t, 4 * rmax), True, 1),
+        ("top", (0.5 * w, h + t, 0), (1.5 * w, t, 4 * rmax), True, 1),
+    ):
+        bid = ctl.make_wall(O, c, half, wmat, dynamic=dyn, axis=axis, mass=wall_mass)
+        O.bodies[bid].groupMask = WALL_MASK
+        walls[name] = bid
+    O.engines = _engines()
+    # bonds at the first step between layer discs within bond_detection_factor of touching
+    # (materials.finish_bonding resets the factor to 1 after it)
+    _set_detection(O, m["bond_detection_factor"])
+    O.dt = scene_dt(spec)
+    beam = m.get("bond_model", "brittle_beam") == "brittle_beam"
+    consts = ({"young": m["young"], "poisson": m["poisson"], "cohesion": m["cohesion"],
+               "tan_phi": m["tan_phi"]} if beam else None)
+    return {
+        "walls": {"left": [walls["left"], 0, t], "right": [walls["right"], 0, -t],
+                  "bottom": [walls["bottom"], 1, t, 1], "top": [walls["top"], 1, -t, 1]},
+        "wall_half": t,
+        "particle_ids": pids,
+        "tags": [int(v) for v in is_layer],
+        "layer_angle_deg": layer_angle(spec),
+        "width0": w,
+        "height0": h,
+        "bond_constants": consts,
+        "domain": [-2 * w, 3 * w, -h, 2 * h],
+    }
+
+
+def attach_boudinage_pure_shear(spec, info) -> list:
+    ld = spec["loading"]
+    wl = info["walls"]
+    v = 0.5 * ld["strain_rate"] * info["width0"]
+    t = info["wall_half"]
+    lids = (wl["left"][0], wl["right"][0])
+    ctrls = [
+        ctl.DisplacementWall("left", wl["left"][0], 0, -v, ld["t0"], ld["t1"]),
+        ctl.DisplacementWall("right", wl["right"][0], 0, v, ld["t0"], ld["t1"]),
+    ]
+    for name, sign in (("bottom", 1.0), ("top", -1.0)):
+        ctrls.append(ctl.ForceWall(name, wl[name][0], 1, sign, 0.0, ld["confining_stress"],
+                                   ld["t0"], lids, 0, 2 * t))
+    return ctrls
+
+
+def hooks_boudinage_pure_shear(spec, info, O) -> list:
+    m = spec["material"]
+    ids = info["particle_ids"]
+    tags = np.asarray(info["tags"])
+    double = (tags == 1) if m.get("layer_double", True) else np.zeros(len(ids), bool)
+    hooks = [mat.ViscousMatrixHook(O, ids, m["stiffness"], m["viscosity"], m.get("cutoff", 1.0),
+                                   double=double, dash_half=m.get("dash_half", False))]
+    g = m.get("rot_damping", 0.0)
+    if g > 0:
+        hooks.append(mat.RotationalDamping(O, ids, g))
+    return hooks
+
+
+def expected_steps(spec) -> int:
+    """Thesis nt: (t0 + t1)/2 + final_strain / (strain_rate dt) (for tests and cost)."""
+    ld = spec["loading"]
+    return int(math.ceil(0.5 * (ld["t0"] + ld["t1"])
+                         + ld["final_strain"] / (ld["strain_rate"] * scene_dt(spec))))
+
+
+FAMILIES_CH7 = {
+    "boudinage_pure_shear": (build_boudinage_pure_shear, attach_boudinage_pure_shear,
+                             hooks_boudinage_pure_shear),
+}
