@@ -7,7 +7,6 @@
 CH7_SCENES = ["ch7_structure", "ch7_cohesion", "ch7_rotation", "ch7_ends"]
 CH7_VARIANTS = {s: specs.preset_variants(config, s, PRESET) for s in CH7_SCENES}
 CH7_RUNS = [(s, v) for s in CH7_SCENES for v in CH7_VARIANTS[s]]
-CH7_T = "results/tables/ch7/{scene}/{variant}"
 
 
 localrules:
@@ -37,14 +36,14 @@ rule ch7_run_analysis:
         events="results/runs/{scene}/{variant}/events.csv",
         series="results/runs/{scene}/{variant}/timeseries.csv",
     output:
-        summary=CH7_T + "/summary.json",
-        traces=CH7_T + "/traces.csv",
-        blocks=CH7_T + "/blocks.csv",
-        rotation=CH7_T + "/rotation.csv",
+        summary="results/tables/ch7/{scene}/{variant}/summary.json",
+        traces="results/tables/ch7/{scene}/{variant}/traces.csv",
+        blocks="results/tables/ch7/{scene}/{variant}/blocks.csv",
+        rotation="results/tables/ch7/{scene}/{variant}/rotation.csv",
     wildcard_constraints:
         scene="ch7_[a-z]+",
     log:
-        CH7_T + "/analysis.log",
+        "results/tables/ch7/{scene}/{variant}/analysis.log",
     resources:
         mem_mb=2000,
         runtime=10,
@@ -54,8 +53,8 @@ rule ch7_run_analysis:
 
 rule ch7_tables:
     input:
-        summaries=[CH7_T.format(scene=s, variant=v) + "/summary.json" for s, v in CH7_RUNS],
-        blocks=[CH7_T.format(scene=s, variant=v) + "/blocks.csv" for s, v in CH7_RUNS],
+        summaries=[f"results/tables/ch7/{s}/{v}/summary.json" for s, v in CH7_RUNS],
+        blocks=[f"results/tables/ch7/{s}/{v}/blocks.csv" for s, v in CH7_RUNS],
     output:
         runs="results/tables/ch7_runs.csv",
         table_7_4="results/tables/table_7_4.csv",
@@ -133,7 +132,7 @@ rule fig_7_11:
 
 rule fig_7_16:
     input:
-        traces=[CH7_T.format(scene=s, variant=v) + "/traces.csv" for s, v in CH7_RUNS],
+        traces=[f"results/tables/ch7/{s}/{v}/traces.csv" for s, v in CH7_RUNS],
         example=f"results/runs/ch7_rotation/{CH7_VARIANTS['ch7_rotation'][0]}/meta.json",
     output:
         "results/figures/fig_7_16.png",
@@ -148,7 +147,7 @@ rule fig_7_16:
 rule fig_7_20_21:
     # 7-20: c = 0.01, 7-21: c = 0.015; dips 5, 10, 15, seed 1
     input:
-        rotation=lambda wc: [CH7_T.format(scene="ch7_rotation", variant=v) + "/rotation.csv"
+        rotation=lambda wc: [f"results/tables/ch7/ch7_rotation/{v}/rotation.csv"
                              for v in CH7_VARIANTS["ch7_rotation"]
                              if v.startswith(specs.CH7_ROTATION[wc.n]) and v.endswith(".s1")],
         metas=lambda wc: [f"results/runs/ch7_rotation/{v}/meta.json"
