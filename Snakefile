@@ -33,6 +33,7 @@ include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/calibration.smk"
 include: "workflow/rules/ch6_pure_shear.smk"
+include: "workflow/rules/ch7.smk"
 include: "workflow/rules/bench_sph.smk"
 
 
@@ -47,3 +48,4 @@ rule all:
         "results/tables/viscosity_6_3.csv",
         "results/figures/fig_6_6.png",
         "results/figures/fig_6_7.png",
+        rules.ch7.input,
