@@ -21,7 +21,9 @@ def derive(spec: dict, overrides: dict, name: str) -> dict:
     if "density" in overrides.get("fluid", {}):
         s["fluid"].pop("reynolds", None)
     s["variant"] = name
-    s["run"]["steps"] = sph_pure_shear_plan(s)["steps"]
+    s["run"]["steps"] = steps = sph_pure_shear_plan(s)["steps"]
+    # at least ~100 records, so that a short run (large dt) still has a steady-rate fit
+    s["run"]["record_every"] = max(1, min(int(s["run"]["record_every"]), steps // 100))
     return s
 
 
@@ -39,7 +41,12 @@ def run(py: str, spec: dict, out: Path) -> dict:
            "reynolds": plan["reynolds"], "c0": plan["c0"]}
     if r.returncode == 0:
         meta = json.loads((out / "meta.json").read_text())
-        s = run_summary(pd.read_csv(out / "timeseries.csv"), plan["dx"])
+        try:
+            s = run_summary(pd.read_csv(out / "timeseries.csv"), plan["dx"])
+        except ValueError as exc:  # too few records to fit a rate
+            res.update({"outcome": "completed", "reason": f"no rate fit: {exc}",
+                        "wall_s": json.loads((out / "meta.json").read_text())["wall_s"]})
+            return res
         mu = spec["fluid"]["viscosity"]
         v = spec["loading"]["differential_stress"] / (2.0 * s["rate"])
         res.update({"outcome": "completed", "reason": "", "wall_s": meta["wall_s"],
