@@ -101,8 +101,30 @@ scenes:
         packing: {width: 40.0, height: 80.0}
         loading: {strain_rate: 5.0e-5}
         run: {steps: 40000}
+    preset_variants:
+      smoke: [c0.01]
+      quick:
+        [c0.01, w20_seed2, w20_seed3, w14_seed1, w14_seed2, w14_seed3, w10_seed1, w10_seed2,
+         w10_seed3]
+      paper:
+        [c0.01, w40_seed2, w40_seed3, w28_seed1, w28_seed2, w28_seed3, w20_seed1, w20_seed2,
+         w20_seed3]
     variants:
       c0.01: {}
+      w10_seed1: {seed: 1, packing: {width: 10.0, height: 20.0}}
+      w10_seed2: {seed: 2, packing: {width: 10.0, height: 20.0}}
+      w10_seed3: {seed: 3, packing: {width: 10.0, height: 20.0}}
+      w14_seed1: {seed: 1, packing: {width: 14.0, height: 28.0}}
+      w14_seed2: {seed: 2, packing: {width: 14.0, height: 28.0}}
+      w14_seed3: {seed: 3, packing: {width: 14.0, height: 28.0}}
+      w20_seed1: {seed: 1, packing: {width: 20.0, height: 40.0}}
+      w20_seed2: {seed: 2, packing: {width: 20.0, height: 40.0}}
+      w20_seed3: {seed: 3, packing: {width: 20.0, height: 40.0}}
+      w28_seed1: {seed: 1, packing: {width: 28.0, height: 56.0}}
+      w28_seed2: {seed: 2, packing: {width: 28.0, height: 56.0}}
+      w28_seed3: {seed: 3, packing: {width: 28.0, height: 56.0}}
+      w40_seed2: {seed: 2, packing: {width: 40.0, height: 80.0}}
+      w40_seed3: {seed: 3, packing: {width: 40.0, height: 80.0}}
   bonded_calibration_biaxial:
     family: bonded_biaxial
     base:
@@ -122,11 +144,71 @@ scenes:
         packing: {width: 40.0, height: 80.0}
         loading: {strain_rate: 1.0e-4}
         run: {steps: 160000}
+    # smoke: the four confinements at one size and seed; quick/paper: three confinements x three
+    # seeds x three resolutions (the preset's size, ~0.7x and 0.5x of it); materials.csv uses the
+    # preset's own size (all seeds), results/calibration/bonded_resolution.csv all of them
+    preset_variants:
+      smoke: [s0, s0.005, s0.01, s0.02]
+      quick:
+        [s0, s0.01, s0.02, w20_seed2_s0, w20_seed2_s0.01, w20_seed2_s0.02, w20_seed3_s0,
+         w20_seed3_s0.01, w20_seed3_s0.02, w14_seed1_s0, w14_seed1_s0.01, w14_seed1_s0.02,
+         w14_seed2_s0, w14_seed2_s0.01, w14_seed2_s0.02, w14_seed3_s0, w14_seed3_s0.01,
+         w14_seed3_s0.02, w10_seed1_s0, w10_seed1_s0.01, w10_seed1_s0.02, w10_seed2_s0,
+         w10_seed2_s0.01, w10_seed2_s0.02, w10_seed3_s0, w10_seed3_s0.01, w10_seed3_s0.02]
+      paper:
+        [s0, s0.01, s0.02, w40_seed2_s0, w40_seed2_s0.01, w40_seed2_s0.02, w40_seed3_s0,
+         w40_seed3_s0.01, w40_seed3_s0.02, w28_seed1_s0, w28_seed1_s0.01, w28_seed1_s0.02,
+         w28_seed2_s0, w28_seed2_s0.01, w28_seed2_s0.02, w28_seed3_s0, w28_seed3_s0.01,
+         w28_seed3_s0.02, w20_seed1_s0, w20_seed1_s0.01, w20_seed1_s0.02, w20_seed2_s0,
+         w20_seed2_s0.01, w20_seed2_s0.02, w20_seed3_s0, w20_seed3_s0.01, w20_seed3_s0.02]
     variants:
       s0: {loading: {confining_stress: 0.0}}
       s0.005: {loading: {confining_stress: 0.005}}
       s0.01: {loading: {confining_stress: 0.01}}
       s0.02: {loading: {confining_stress: 0.02}}
+      # resolution x seed study (issue 4 item 5): width W (~W/1.2 discs across), height 2W
+      w10_seed1_s0: {seed: 1, packing: {width: 10.0, height: 20.0}, loading: {confining_stress: 0.0}}
+      w10_seed1_s0.01: {seed: 1, packing: {width: 10.0, height: 20.0}, loading: {confining_stress: 0.01}}
+      w10_seed1_s0.02: {seed: 1, packing: {width: 10.0, height: 20.0}, loading: {confining_stress: 0.02}}
+      w10_seed2_s0: {seed: 2, packing: {width: 10.0, height: 20.0}, loading: {confining_stress: 0.0}}
+      w10_seed2_s0.01: {seed: 2, packing: {width: 10.0, height: 20.0}, loading: {confining_stress: 0.01}}
+      w10_seed2_s0.02: {seed: 2, packing: {width: 10.0, height: 20.0}, loading: {confining_stress: 0.02}}
+      w10_seed3_s0: {seed: 3, packing: {width: 10.0, height: 20.0}, loading: {confining_stress: 0.0}}
+      w10_seed3_s0.01: {seed: 3, packing: {width: 10.0, height: 20.0}, loading: {confining_stress: 0.01}}
+      w10_seed3_s0.02: {seed: 3, packing: {width: 10.0, height: 20.0}, loading: {confining_stress: 0.02}}
+      w14_seed1_s0: {seed: 1, packing: {width: 14.0, height: 28.0}, loading: {confining_stress: 0.0}}
+      w14_seed1_s0.01: {seed: 1, packing: {width: 14.0, height: 28.0}, loading: {confining_stress: 0.01}}
+      w14_seed1_s0.02: {seed: 1, packing: {width: 14.0, height: 28.0}, loading: {confining_stress: 0.02}}
+      w14_seed2_s0: {seed: 2, packing: {width: 14.0, height: 28.0}, loading: {confining_stress: 0.0}}
+      w14_seed2_s0.01: {seed: 2, packing: {width: 14.0, height: 28.0}, loading: {confining_stress: 0.01}}
+      w14_seed2_s0.02: {seed: 2, packing: {width: 14.0, height: 28.0}, loading: {confining_stress: 0.02}}
+      w14_seed3_s0: {seed: 3, packing: {width: 14.0, height: 28.0}, loading: {confining_stress: 0.0}}
+      w14_seed3_s0.01: {seed: 3, packing: {width: 14.0, height: 28.0}, loading: {confining_stress: 0.01}}
+      w14_seed3_s0.02: {seed: 3, packing: {width: 14.0, height: 28.0}, loading: {confining_stress: 0.02}}
+      w20_seed1_s0: {seed: 1, packing: {width: 20.0, height: 40.0}, loading: {confining_stress: 0.0}}
+      w20_seed1_s0.01: {seed: 1, packing: {width: 20.0, height: 40.0}, loading: {confining_stress: 0.01}}
+      w20_seed1_s0.02: {seed: 1, packing: {width: 20.0, height: 40.0}, loading: {confining_stress: 0.02}}
+      w20_seed2_s0: {seed: 2, packing: {width: 20.0, height: 40.0}, loading: {confining_stress: 0.0}}
+      w20_seed2_s0.01: {seed: 2, packing: {width: 20.0, height: 40.0}, loading: {confining_stress: 0.01}}
+      w20_seed2_s0.02: {seed: 2, packing: {width: 20.0, height: 40.0}, loading: {confining_stress: 0.02}}
+      w20_seed3_s0: {seed: 3, packing: {width: 20.0, height: 40.0}, loading: {confining_stress: 0.0}}
+      w20_seed3_s0.01: {seed: 3, packing: {width: 20.0, height: 40.0}, loading: {confining_stress: 0.01}}
+      w20_seed3_s0.02: {seed: 3, packing: {width: 20.0, height: 40.0}, loading: {confining_stress: 0.02}}
+      w28_seed1_s0: {seed: 1, packing: {width: 28.0, height: 56.0}, loading: {confining_stress: 0.0}}
+      w28_seed1_s0.01: {seed: 1, packing: {width: 28.0, height: 56.0}, loading: {confining_stress: 0.01}}
+      w28_seed1_s0.02: {seed: 1, packing: {width: 28.0, height: 56.0}, loading: {confining_stress: 0.02}}
+      w28_seed2_s0: {seed: 2, packing: {width: 28.0, height: 56.0}, loading: {confining_stress: 0.0}}
+      w28_seed2_s0.01: {seed: 2, packing: {width: 28.0, height: 56.0}, loading: {confining_stress: 0.01}}
+      w28_seed2_s0.02: {seed: 2, packing: {width: 28.0, height: 56.0}, loading: {confining_stress: 0.02}}
+      w28_seed3_s0: {seed: 3, packing: {width: 28.0, height: 56.0}, loading: {confining_stress: 0.0}}
+      w28_seed3_s0.01: {seed: 3, packing: {width: 28.0, height: 56.0}, loading: {confining_stress: 0.01}}
+      w28_seed3_s0.02: {seed: 3, packing: {width: 28.0, height: 56.0}, loading: {confining_stress: 0.02}}
+      w40_seed2_s0: {seed: 2, packing: {width: 40.0, height: 80.0}, loading: {confining_stress: 0.0}}
+      w40_seed2_s0.01: {seed: 2, packing: {width: 40.0, height: 80.0}, loading: {confining_stress: 0.01}}
+      w40_seed2_s0.02: {seed: 2, packing: {width: 40.0, height: 80.0}, loading: {confining_stress: 0.02}}
+      w40_seed3_s0: {seed: 3, packing: {width: 40.0, height: 80.0}, loading: {confining_stress: 0.0}}
+      w40_seed3_s0.01: {seed: 3, packing: {width: 40.0, height: 80.0}, loading: {confining_stress: 0.01}}
+      w40_seed3_s0.02: {seed: 3, packing: {width: 40.0, height: 80.0}, loading: {confining_stress: 0.02}}
 
   # Issue 5 / thesis 6.3 (Figs 6-4 .. 6-7): pure shear of a viscous SPH block driven by DEM
   # boundary layers (SPH-type coupling). Top/bottom walls displacement-controlled (ramp), side

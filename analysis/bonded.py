@@ -141,3 +141,22 @@ def bonded_rows(tension: pd.DataFrame, biaxial: pd.DataFrame) -> pd.DataFrame:
     cols = ["material", "property", "value", "std", "n_runs", "thesis_value", "n_seeds",
             "scene", "preset", "n_particles", "wall_s_total", "note"]
     return pd.DataFrame(rows)[cols]
+
+
+def resolution_rows(tension: pd.DataFrame, biaxial: pd.DataFrame) -> pd.DataFrame:
+    """Each calibrated property per resolution (sample width; particles across = width / mean
+    diameter): mean and std over seeds (:func:`bonded_rows` per width), with the mean and total
+    wall time of the runs behind it, so a user sees what accuracy each size buys."""
+    out = []
+    for w in sorted(biaxial["width"].unique()):
+        t, b = tension[tension["width"] == w], biaxial[biaxial["width"] == w]
+        r = bonded_rows(t, b)
+        runs = pd.concat([t, b])
+        r.insert(1, "width", float(w))
+        r["wall_s_per_run_mean"] = float(runs["wall_s"].mean())
+        r["wall_s_runs_total"] = float(runs["wall_s"].sum())
+        r["n_runs_total"] = len(runs)
+        out.append(r)
+    cols = ["material", "width", "n_particles", "property", "value", "std", "n_seeds", "n_runs",
+            "thesis_value", "wall_s_per_run_mean", "wall_s_runs_total", "n_runs_total", "preset"]
+    return pd.concat(out)[cols].reset_index(drop=True)

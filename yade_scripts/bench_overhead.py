@@ -1,14 +1,23 @@
-"""Benchmark: our runner's per-step Python (controllers, hooks, recorder, bond-event scans)
-against bare YADE on the same 20k-particle bonded scene (issue 4, item 6).
+"""Benchmark: our runner's per-step Python (controllers, hooks, recorder, bond-event detection,
+guards) against bare YADE on the same 20k-particle bonded scene (issue 4, item 6).
 
-Usage: python yade_scripts/bench_overhead.py --threads N --steps S --out CSV [--width W]
-Appends one row per variant to CSV: variant, particles, bonds, threads, steps, wall_s,
-us_per_particle_step, overhead_vs_bare. Variants (same scene, rebuilt for each):
-- ``bare``: ``O.run(S, True)``, no Python between steps;
-- ``runner``: the runner's loop (O.step() per step; controllers + rotational damping hook each
-  step; time series every 50 steps; bond-event scan every 50 steps);
-- ``runner_no_rotdamp``: as runner without the rotational-damping hook;
-- ``runner_events_every_step``: as runner with the bond-event scan every step.
+Usage: python yade_scripts/bench_overhead.py --threads N --steps S --out CSV [--rounds R]
+
+One scene is built once (bonding step and a warm-up not timed); the variants then run in
+interleaved rounds of S steps on the same, continuing scene (bare, ours, bare, ours, ...), so
+that load from other jobs on a shared machine hits all variants alike. Per variant the CSV gets
+the median over rounds of wall and process CPU time (columns variant, particles, bonds, threads,
+steps, rounds, wall_s, cpu_s, us_per_particle_step, us_per_particle_step_cpu, overhead_vs_bare,
+overhead_vs_bare_cpu, full_scans, note). Variants:
+- ``bare``: ``O.run(S)`` with no Python between steps (the Python thread sleeps in 1 ms polls);
+- ``runner``: the runner's per-step work as ``yade_scripts/run_scene.py`` does it: controllers,
+  hooks (rotational damping at its default interval), ``O.step()``, ``Recorder.watch`` after
+  every step (bond-break events recorded every step: C++ trigger, full scan when it fires and
+  every 50 steps), time series + guards every 50 steps;
+- ``runner_scan_every_step``: as runner with a full (vectorised) bond scan after every step;
+- ``legacy``: the previous runner (commit 47d21b5): rotational damping every 10 steps, Python
+  loop over the bonds every 50 steps;
+- ``legacy_events_every_step``: legacy with its Python bond loop after every step.
 Numbers from a shared 2-core machine are indicative; run it on an idle one for a clean figure.
 """
 
@@ -16,6 +25,8 @@ from __future__ import annotations
 
 import argparse
 import csv
+import math
+import statistics
 import sys
 import tempfile
 import time
@@ -27,14 +38,33 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 
+def legacy_scan(rec, step: int) -> int:
+    """The bond scan of commit 47d21b5: one Python lookup per active bond."""
+    O = rec.O
+    n = 0
+    for k in np.flatnonzero(rec.active):
+        i, j = int(rec.bonds[k, 0]), int(rec.bonds[k, 1])
+        inter = O.interactions[i, j] if O.interactions.has(i, j) else None
+        if inter is not None and inter.isReal and not inter.phys.cohesionBroken:
+            continue
+        rec.active[k] = False
+        n += 1
+    return n
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--threads", type=int, default=1)
-    ap.add_argument("--steps", type=int, default=300)
+    ap.add_argument("--steps", type=int, default=100, help="steps per round")
+    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--warmup", type=int, default=100)
     ap.add_argument("--width", type=float, default=190.0)
     ap.add_argument("--height", type=float, default=120.0)
     ap.add_argument("--out", type=Path, required=True)
-    ap.add_argument("--variants", default="bare,runner,runner_no_rotdamp,runner_events_every_step")
+    ap.add_argument("--variants", default="bare,runner,runner_scan_every_step,legacy")
+    ap.add_argument("--slow-variants", default="legacy_events_every_step",
+                    help="run in the first round only (too slow to repeat)")
+    ap.add_argument("--note", default="")
     a = ap.parse_args(argv)
 
     from yade_scripts.yade_env import import_yade
@@ -47,56 +77,110 @@ def main(argv=None) -> int:
     from yade_scripts import materials
     from yade_scripts.packing import generate
     from yade_scripts.recorder import Recorder
+    from yade_scripts.run_scene import check_guards
     from yade_scripts.scenes import FAMILIES
 
     cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
     spec = specs.resolve(cfg, "bonded_calibration_biaxial", "s0.01", "quick")
     spec["packing"].update({"width": a.width, "height": a.height})
+    # loading from the first step, so the timed rounds see a loaded, evolving sample
+    spec["loading"].update({"t0": 0, "t1": 1})
     pk = generate(a.width, a.height, spec["packing"]["r_min"], spec["packing"]["r_max"], 1)
     build, attach, hooks_of = FAMILIES["bonded_biaxial"]
+    O.reset()
+    info = build(spec, O, pk)
+    O.step()  # bonding step (not timed)
+    materials.finish_bonding(O, info.get("bond_constants"))
+    ctrls = attach(spec, info)
+    hooks = hooks_of(spec, info, O)
+    rd = hooks[0]
+    legacy_rd = materials.RotationalDamping(O, info["particle_ids"], rd.gamma, every=10)
+    n = len(info["particle_ids"])
+    tmp = tempfile.TemporaryDirectory()
+    rec = Recorder(O, Path(tmp.name), {k: tuple(v) for k, v in info["walls"].items()},
+                   info["particle_ids"], np.array(info["tags"]))
+    rec.open(None)
+    rec.init_bonds()
+    nb = len(rec.bonds)
+    print(f"[bench] {n} particles, {nb} bonds, dt {O.dt:.4g}, rot. damping every {rd.every} "
+          f"steps (legacy 10), {a.threads} thread(s)", flush=True)
+    guards = spec["guards"]
+
+    def ours(steps, scan_every_step=False):
+        for _ in range(steps):
+            step = O.iter
+            for c in ctrls:
+                c.apply(O, step)
+            for h in hooks:
+                h.apply(O, step)
+            O.step()
+            step = O.iter
+            rec.watch(step, 1 if scan_every_step else 50)
+            if step % 50 == 0:
+                rec.record(step)
+                check_guards(rec, info, guards, step)
+
+    def legacy(steps, every):
+        for _ in range(steps):
+            step = O.iter
+            for c in ctrls:
+                c.apply(O, step)
+            legacy_rd.apply(O, step)
+            O.step()
+            step = O.iter
+            if step % every == 0:
+                legacy_scan(rec, step)
+            if step % 50 == 0:
+                rec.record(step)
+
+    def bare(steps):
+        for c in ctrls:  # the controllers' velocities/forces are constant within a round
+            c.apply(O, O.iter)
+        O.run(steps)
+        while O.running:
+            time.sleep(0.001)
+
+    run = {"bare": bare, "runner": ours,
+           "runner_scan_every_step": lambda s: ours(s, True),
+           "legacy": lambda s: legacy(s, 50),
+           "legacy_events_every_step": lambda s: legacy(s, 1)}
+    bare(a.warmup)
+    rec.rebind(O)
+    times = {}
+    scans = {}
+    fast = a.variants.split(",")
+    slow = [v for v in a.slow_variants.split(",") if v]
+    for r in range(a.rounds):
+        for variant in fast + (slow if r == 0 else []):
+            s0 = rec.n_scans
+            rec.rebind(O)  # re-arms the trigger; counters restart
+            t, c = time.perf_counter(), time.process_time()
+            run[variant](a.steps)
+            times.setdefault(variant, []).append((time.perf_counter() - t, time.process_time() - c))
+            scans.setdefault(variant, []).append(rec.n_scans)
+            del s0
+            print(f"[bench] round {r} {variant}: wall {times[variant][-1][0]:.3f} s, cpu "
+                  f"{times[variant][-1][1]:.3f} s, scans {rec.n_scans} (triggered: tensile "
+                  f"{rec.n_trig_tensile}, shear {rec.n_trig_shear}), "
+                  f"bonds broken so far {int((~rec.active).sum())}", flush=True)
+    rec.close()
     rows = []
-    bare_us = None
-    for variant in a.variants.split(","):
-        O.reset()
-        info = build(spec, O, pk)
-        O.step()  # bonding step (not timed)
-        materials.finish_bonding(O, info.get("bond_constants"))
-        ctrls = attach(spec, info)
-        hooks = [] if variant in ("bare", "runner_no_rotdamp") else hooks_of(spec, info, O)
-        n = len(info["particle_ids"])
-        with tempfile.TemporaryDirectory() as tmp:
-            rec = Recorder(O, Path(tmp), {k: tuple(v) for k, v in info["walls"].items()},
-                           info["particle_ids"], np.array(info["tags"]))
-            rec.open(None)
-            rec.init_bonds()
-            nb = len(rec.bonds)
-            ev_every = 1 if variant == "runner_events_every_step" else 50
-            t = time.perf_counter()
-            if variant == "bare":
-                O.run(a.steps, True)
-            else:
-                for _ in range(a.steps):
-                    step = O.iter
-                    for c in ctrls:
-                        c.apply(O, step)
-                    for h in hooks:
-                        h.apply(O, step)
-                    O.step()
-                    step = O.iter
-                    if step % ev_every == 0:
-                        rec.scan_bonds(step)
-                    if step % 50 == 0:
-                        rec.record(step)
-            wall = time.perf_counter() - t
-            rec.close()
-        us = wall / (a.steps * n) * 1e6
-        if variant == "bare":
-            bare_us = us
-        rows.append({"variant": variant, "particles": n, "bonds": nb, "threads": a.threads,
-                     "steps": a.steps, "wall_s": round(wall, 3),
-                     "us_per_particle_step": round(us, 4),
-                     "overhead_vs_bare": round(us / bare_us - 1, 4) if bare_us else ""})
+    med = {v: (statistics.median(x[0] for x in ts), statistics.median(x[1] for x in ts))
+           for v, ts in times.items()}
+    for v, (wall, cpu) in med.items():
+        us, usc = wall / (a.steps * n) * 1e6, cpu / (a.steps * n) * 1e6
+        rows.append({"variant": v, "particles": n, "bonds": nb, "threads": a.threads,
+                     "steps": a.steps, "rounds": len(times[v]), "wall_s": round(wall, 3),
+                     "cpu_s": round(cpu, 3), "us_per_particle_step": round(us, 4),
+                     "us_per_particle_step_cpu": round(usc, 4),
+                     "overhead_vs_bare": round(wall / med["bare"][0] - 1, 4),
+                     "overhead_vs_bare_cpu": round(cpu / med["bare"][1] - 1, 4),
+                     "full_scans": statistics.median(scans[v]),
+                     "rot_damping_every": rd.every if v.startswith("runner") else
+                     (10 if v.startswith("legacy") else ""),
+                     "note": a.note})
         print(rows[-1], flush=True)
+    assert all(math.isfinite(r["wall_s"]) for r in rows)
     new = not a.out.exists()
     a.out.parent.mkdir(parents=True, exist_ok=True)
     with open(a.out, "a", newline="") as f:

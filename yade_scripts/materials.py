@@ -28,7 +28,8 @@ contacts (frictionless, repulsive). Matrix discs receive no torque.
 
 Rotational damping 0.01 (thesis): YADE's NewtonIntegrator damping is Cundall's non-viscous
 damping of forces and torques together, not this; :class:`RotationalDamping` scales angular
-velocities by exp(-gamma dt) with one bulk read/write (every ``every`` steps, exact in total).
+velocities by exp(-gamma dt every) with one bulk read/write every ``every`` steps (default: the
+interval that removes at most 1 % per application; exact in total).
 """
 
 from __future__ import annotations
@@ -312,11 +313,18 @@ class ViscousMatrixHook:
 
 class RotationalDamping:
     """Angular velocities scaled by exp(-gamma dt every) every ``every`` steps (T = -gamma I w
-    integrated exactly); one bulk read and write of the discs' state."""
+    integrated exactly over the interval, applied at its end); one bulk read and write of the
+    discs' state. By default ``every`` is the largest interval whose factor removes at most
+    ``max_decay`` (1 %) of the angular velocity: max(1, floor(max_decay / (gamma dt))), e.g.
+    100 steps for gamma = 0.01, dt = 0.01 (the damping time 1/gamma is ~10^4 steps). Measured
+    cost at 20k discs: ~2 us per disc per application (yade_scripts/bench_overhead.py)."""
 
-    def __init__(self, O, ids, gamma: float, every: int = 10):
+    def __init__(self, O, ids, gamma: float, every: int | None = None, max_decay: float = 0.01):
         self.bulk = _BulkState(O, ids)
-        self.gamma, self.every = float(gamma), int(every)
+        self.gamma = float(gamma)
+        if every is None:
+            every = max(1, int(max_decay / max(self.gamma * O.dt, 1e-300))) if O.dt > 0 else 1
+        self.every = int(every)
         self.seconds = 0.0
 
     def rebind(self, O) -> None:

@@ -6,7 +6,8 @@ Files (see README "Run directory contract"):
   kinetic energy, active and broken bond counts, every ``record_every`` steps;
 - ``work/events.csv``: one row per broken bond: step (the scan that found it), ids, midpoint,
   unit normal (centre to centre), mode (``tensile`` if the pair no longer touches, else
-  ``shear``), every ``events_every`` steps;
+  ``shear``), found by :meth:`Recorder.watch` after every step (cheap C++ trigger, full scan
+  when it fires and at least every ``events_every`` steps);
 - ``snapshots/snap_<step>.npz``: ids, pos, radius, vel, angvel, ori (x, y, z, w), tag, bonds.
 
 On resume the CSVs are truncated to the checkpoint's step, so a resumed run's files equal an
@@ -16,9 +17,25 @@ uninterrupted run's.
 from __future__ import annotations
 
 import csv
+from operator import attrgetter
 from pathlib import Path
 
 import numpy as np
+
+_IS_REAL = attrgetter("isReal")
+_PHYS = attrgetter("phys")
+_COH_BROKEN = attrgetter("cohesionBroken")
+
+
+class _Gone:
+    """Stands for a bond whose interaction (or phys) no longer exists when the references are
+    bound: not real, cohesion broken."""
+
+    isReal = False
+    cohesionBroken = True
+
+
+_GONE = _Gone()
 
 
 def truncate_csv(path: Path, last_step: int) -> None:
@@ -61,6 +78,10 @@ class Recorder:
         self.sub = Subdomain()
         self.bonds = np.zeros((0, 2), dtype=np.int64) if bonds is None else np.asarray(bonds)
         self.active = np.ones(len(self.bonds), dtype=bool)
+        self._idx = np.zeros(0, dtype=np.int64)  # active bonds' indices, aligned with _refs
+        self._refs, self._phys, self._law, self._wall_ids = [], [], None, []
+        self._last_real, self._last_dissip = 0, 0.0
+        self.n_scans = self.n_triggered = self.n_trig_tensile = self.n_trig_shear = 0
         self.ts_path = self.work / "timeseries.csv"
         self.ev_path = self.work / "events.csv"
         self.ts_cols = ["step", "time"]
@@ -103,28 +124,95 @@ class Recorder:
                 pairs.append((min(inter.id1, inter.id2), max(inter.id1, inter.id2)))
         self.bonds = np.array(sorted(pairs), dtype=np.int64).reshape(-1, 2)
         self.active = np.ones(len(self.bonds), dtype=bool)
+        self.rebind(self.O)
 
-    def scan_bonds(self, step: int) -> int:
-        """Find bonds broken since the last scan; write one event each. Returns how many."""
+    def rebind(self, O) -> None:
+        """Hold references to each active bond's Interaction and phys objects (reading
+        ``inter.phys`` makes a new Python wrapper: ~1.5 us, 7x an attribute of a held one) and
+        arm the cheap per-step trigger (:meth:`watch`). Call after :meth:`init_bonds`, after a
+        resume and after every ``O.load`` (references into the old scene are stale)."""
+        self.O = O
+        self._idx = np.flatnonzero(self.active)
+        inter = O.interactions
+        self._refs = [inter[int(i), int(j)] if inter.has(int(i), int(j)) else _GONE
+                      for i, j in self.bonds[self._idx]]
+        self._phys = [r.phys if r.isReal else _GONE for r in self._refs]
+        self._law = None
+        for e in O.engines:
+            if type(e).__name__ == "InteractionLoop":
+                for f in e.lawDispatcher.functors:
+                    if type(f).__name__ == "Law2_ScGeom6D_CohFrictPhys_CohesionMoment":
+                        f.traceEnergy = True  # accumulate plasticDissipation (forces unchanged)
+                        self._law = f
+        self._wall_ids = [int(w[0]) for w in self.walls.values()]
+        self._last_real = self._count_real()
+        self._last_dissip = self._law.plasticDissipation() if self._law is not None else 0.0
+        self.n_scans = self.n_triggered = self.n_trig_tensile = self.n_trig_shear = 0
+
+    def _count_real(self) -> int:
+        """Real interactions not involving a wall (wall contacts open and close all the time
+        at force-controlled walls; counting them made ~5 % of steps trigger a scan)."""
+        inter = self.O.interactions
+        return inter.countReal() - sum(len(inter.withBody(w)) for w in self._wall_ids)
+
+    def watch(self, step: int, every: int) -> int:
+        """Called after every step; records the bonds broken in it. Two cheap C++ triggers:
+        fewer real particle-particle interactions than after the last step (a bond broken in
+        tension is erased; ``countReal`` ~0.01 us per interaction) -> the tensile check; more
+        plastic shear dissipation in the CohesionMoment law (a bond broken in shear slides at
+        once) -> the shear check. Both checks every ``every`` steps in any case (backstop: a
+        tensile break in the same step as a new contact; a shear break of a bond in tension
+        dissipates nothing, its pair is erased one step later)."""
+        if not len(self._idx):
+            return 0
+        n_real = self._count_real()
+        dissip = self._law.plasticDissipation() if self._law is not None else 0.0
+        tens, shear = n_real < self._last_real, dissip > self._last_dissip
+        self._last_real, self._last_dissip = n_real, dissip
+        if step % every == 0:
+            return self.scan_bonds(step)
+        if tens or shear:
+            self.n_triggered += 1
+            self.n_trig_tensile += tens
+            self.n_trig_shear += shear
+            return self.scan_bonds(step, tensile=tens, shear=shear)
+        return 0
+
+    def scan_bonds(self, step: int, tensile: bool = True, shear: bool = True) -> int:
+        """Find bonds broken since the last scan; write one event each. Returns how many.
+        Broken = the bond's interaction is no longer real (``tensile`` check, ~0.1 us per
+        bond), or its cohesion broke (``shear`` check, ~0.2 us per bond); both read attributes
+        of the held references with C-level ``map`` (no per-bond lookup)."""
+        self.n_scans += 1
+        refs = self._refs
+        if not refs:
+            return 0
+        keep = np.ones(len(refs), bool)
+        if tensile:
+            keep &= np.fromiter(map(_IS_REAL, refs), bool, len(refs))
+        if shear:
+            keep &= ~np.fromiter(map(_COH_BROKEN, self._phys), bool, len(refs))
+        gone = np.flatnonzero(~keep)
+        if not len(gone):
+            return 0
         O = self.O
-        n = 0
-        for k in np.flatnonzero(self.active):
-            i, j = int(self.bonds[k, 0]), int(self.bonds[k, 1])
-            inter = O.interactions[i, j] if O.interactions.has(i, j) else None
-            if inter is not None and inter.isReal and not inter.phys.cohesionBroken:
-                continue
-            self.active[k] = False
+        for k in gone:
+            b = self._idx[k]
+            i, j = int(self.bonds[b, 0]), int(self.bonds[b, 1])
+            self.active[b] = False
             pi_, pj = O.bodies[i].state.pos, O.bodies[j].state.pos
             d = np.array([pj[0] - pi_[0], pj[1] - pi_[1]])
             dist = float(np.hypot(*d))
             nrm = d / dist if dist > 0 else d
             touching = dist < O.bodies[i].shape.radius + O.bodies[j].shape.radius
-            mode = "shear" if (inter is not None and inter.isReal and touching) else "tensile"
+            mode = "shear" if (refs[k].isReal and touching) else "tensile"
             self._evw.writerow(
                 [step, i, j, 0.5 * (pi_[0] + pj[0]), 0.5 * (pi_[1] + pj[1]), nrm[0], nrm[1], mode]
             )
-            n += 1
-        return n
+        self._idx = self._idx[keep]
+        self._refs = [r for r, k in zip(refs, keep, strict=True) if k]
+        self._phys = [r for r, k in zip(self._phys, keep, strict=True) if k]
+        return len(gone)
 
     # -- time series -----------------------------------------------------------------------
     def record(self, step: int) -> dict:

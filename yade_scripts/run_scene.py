@@ -172,6 +172,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                    rows=info.get("rows"))
     if side:
         rec.active[:] = np.array(side["active"], dtype=bool)
+        rec.rebind(O)
     rec.open(resume_step)
     # the step budget also bounds the wall time: refuse a run that cannot finish in time
     if target > r["max_steps"]:
@@ -202,8 +203,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                     raise Refused(str(exc)) from None
                 print(f"[run] dt = {O.dt:.4g}, critical estimate {crit:.4g} "
                       f"({O.dt / crit:.2f} of it)", flush=True)
-            if step % ev_every == 0:
-                rec.scan_bonds(step)
+            rec.watch(step, ev_every)  # cheap trigger every step, full scan when it fires
             if step % rec_every == 0 or step == target:
                 rec.record(step)
                 check_guards(rec, info, spec["guards"], step)
@@ -229,6 +229,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                 O.load(str(ckdir / f"{name}.yade.gz"))
                 for h in hooks:  # cached Subdomain / O.forces methods are stale after a load
                     h.rebind(O)
+                rec.rebind(O)
                 if stepper is not None:
                     stepper.load(ckdir / f"{name}.npz", O)
             if time.time() - t_start > r["max_wall_s"]:
@@ -255,6 +256,8 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                      "numpy": np.__version__, "python": sys.version.split()[0]},
         "threads": threads,
         "hook_seconds": {type(h).__name__: getattr(h, "seconds", None) for h in hooks},
+        "bond_scans": {"scans": rec.n_scans, "triggered": rec.n_triggered,
+                       "tensile_trigger": rec.n_trig_tensile, "shear_trigger": rec.n_trig_shear},
         **(stepper.meta() if stepper is not None else {}),
     }
 

@@ -139,7 +139,7 @@ def _bonded_setup(spec, O, packing):
     m = spec["material"]
     bmat = mat.bonded_material(O, m["young"], m["poisson"], m["density"], m["cohesion"],
                                m["tan_phi"])
-    wmat = mat.wall_material(O, m["young"])
+    wmat = mat.wall_material(O, m["young"] * m.get("wall_young_factor", 1.0))
     pids = _particles(O, packing, bmat, m["density"])
     O.engines = mat.bonded_engines(m["bond_detection_factor"], spec["run"]["newton_damping"])
     beam = m.get("bond_model", "yade_scaled") == "brittle_beam"

@@ -25,17 +25,24 @@ rule calibration_viscous:
         "../scripts/calibration_viscous.py"
 
 
+# the bonded calibration's runs at this preset: smoke one size and seed; quick/paper three
+# resolutions x three seeds (config preset_variants); materials.csv from the preset's own size
+CAL_T = specs.preset_variants(config, "bonded_calibration_tension", PRESET)
+CAL_B = specs.preset_variants(config, "bonded_calibration_biaxial", PRESET)
+
+
 rule calibration_bonded:
     input:
-        t_specs=specs.family_run_files(RUNS, "bonded_tension", "spec.json"),
-        t_metas=specs.family_run_files(RUNS, "bonded_tension", "meta.json"),
-        t_series=specs.family_run_files(RUNS, "bonded_tension", "timeseries.csv"),
-        b_specs=specs.family_run_files(RUNS, "bonded_biaxial", "spec.json"),
-        b_metas=specs.family_run_files(RUNS, "bonded_biaxial", "meta.json"),
-        b_series=specs.family_run_files(RUNS, "bonded_biaxial", "timeseries.csv"),
+        t_specs=specs.scene_run_files("bonded_calibration_tension", CAL_T, "spec.json"),
+        t_metas=specs.scene_run_files("bonded_calibration_tension", CAL_T, "meta.json"),
+        t_series=specs.scene_run_files("bonded_calibration_tension", CAL_T, "timeseries.csv"),
+        b_specs=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "spec.json"),
+        b_metas=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "meta.json"),
+        b_series=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "timeseries.csv"),
     output:
         runs="results/calibration/bonded_runs.csv",
         rows="results/calibration/parts/bonded.csv",
+        resolution="results/calibration/bonded_resolution.csv",
         figure="results/calibration/fig_bonded_calibration.png",
     log:
         "results/calibration/bonded.log",
@@ -57,14 +64,15 @@ rule calibration_table:
         "../scripts/calibration_table.py"
 
 
-# Issue 4 item 6: our runner's overhead against bare YADE, 20k bonded particles, 1 and 2 threads
-# (not a timed test; numbers from a shared machine are indicative).
+# Issue 4 item 6: our runner's overhead against bare YADE, 20k bonded particles, 1 and 2 threads,
+# variants interleaved in rounds on one scene (not a timed test; a shared machine is indicative).
 rule dem_overhead:
     output:
         "results/benchmarks/dem_overhead.csv",
     params:
         script=ROOT / "yade_scripts/bench_overhead.py",
-        steps=300,
+        steps=100,
+        rounds=3,
         py=PY,
     log:
         "results/benchmarks/dem_overhead.log",
@@ -74,4 +82,25 @@ rule dem_overhead:
         runtime=60,
     shell:
         "rm -f {output}; for t in 1 2; do OMP_NUM_THREADS=$t {params.py} {params.script} --threads $t"
-        " --steps {params.steps} --out {output} >> {log} 2>&1; done"
+        " --steps {params.steps} --rounds {params.rounds} --out {output} >> {log} 2>&1; done"
+
+
+# Issue 4 item 7: stability at the extremes (cohesion 1e-4..1, stiff walls, dt 0.1..0.9 of the
+# critical step, one above it): each case run by the runner -> stable / refused / failed + reason.
+rule dem_extremes:
+    output:
+        "results/benchmarks/dem_extremes.csv",
+    params:
+        script=ROOT / "yade_scripts/bench_extremes.py",
+        workdir="results/benchmarks/dem_extremes_work",
+        steps=12000,
+        py=PY,
+    log:
+        "results/benchmarks/dem_extremes.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    shell:
+        "{params.py} {params.script} --out {output} --workdir {params.workdir}"
+        " --steps {params.steps} > {log} 2>&1"

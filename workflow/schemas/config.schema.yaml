@@ -124,6 +124,8 @@ $defs:
           rot_damping: {$ref: "#/$defs/nonneg", description: "rotational damping gamma (1/time)"}
           bond_model: {enum: [yade_scaled, brittle_beam], description: "bond constants"}
           bond_detection_factor: {type: number, minimum: 1.0, maximum: 1.5}
+          wall_young_factor: {type: number, minimum: 1.0e-3, maximum: 1.0e6,
+                              description: "wall Young's modulus / material young (bonded)"}
           layer_double: {type: boolean,
                          description: "ch. 7: layer-layer pairs get twice the matrix forces"}
       loading:

@@ -15,6 +15,7 @@ from analysis.bonded import (  # noqa: E402
     bonded_rows,
     mohr_coulomb_fit,
     peak,
+    resolution_rows,
     tension_curve,
 )
 
@@ -33,6 +34,7 @@ def load(specs, metas, series, kind):
                     "cohesion_micro": spec["material"]["cohesion"],
                     "confining_stress": spec["loading"].get("confining_stress", 0.0),
                     "n_particles": meta.get("n_particles"), "wall_s": meta.get("wall_s"),
+                    "width": spec["packing"]["width"],
                     **peak(c)})
         curves.append((out[-1], c))
     return pd.DataFrame(out), curves
@@ -41,8 +43,17 @@ def load(specs, metas, series, kind):
 tension, tcurves = load(sm.input.t_specs, sm.input.t_metas, sm.input.t_series, "tension")
 biaxial, bcurves = load(sm.input.b_specs, sm.input.b_metas, sm.input.b_series, "biaxial")
 pd.concat([tension, biaxial]).to_csv(sm.output.runs, index=False)
-rows = bonded_rows(tension, biaxial)
+# materials.csv: the preset's own (largest) size, all its seeds; the other sizes -> resolution
+w_cal = biaxial["width"].max()
+rows = bonded_rows(tension[tension["width"] == w_cal], biaxial[biaxial["width"] == w_cal])
 rows.to_csv(sm.output.rows, index=False)
+resolution_rows(tension, biaxial).to_csv(sm.output.resolution, index=False)
+# the figure: the preset's size, its first seed
+s_t, s_b = tension["seed"].min(), biaxial["seed"].min()
+tcurves = [(r, c) for r, c in tcurves if r["width"] == w_cal and r["seed"] == s_t]
+bcurves = [(r, c) for r, c in bcurves if r["width"] == w_cal and r["seed"] == s_b]
+tension = tension[(tension["width"] == w_cal) & (tension["seed"] == s_t)]
+biaxial = biaxial[(biaxial["width"] == w_cal) & (biaxial["seed"] == s_b)]
 
 fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.8))
 for r, c in tcurves:
