@@ -152,6 +152,51 @@ def case_brittle_beam():
             "dt": O.dt, "v": 1e-2}
 
 
+def case_bond_watch():
+    """Recorder.watch after every step (cheap triggers, backstop never reached) finds each bond
+    break at the step a direct per-bond check finds it: tension (pulled apart) and shear (a disc
+    moved sideways while pressed on)."""
+    import tempfile
+    from pathlib import Path as _P
+
+    from yade_scripts.recorder import Recorder
+
+    out = {}
+    for mode, vel in (("tension", (1e-2, 0, 0)), ("shear", (0, 1e-2, 0))):
+        O.reset()
+        E, nu, C, tphi = 1.0, 0.3, 0.01, 0.6
+        bm = mat.bonded_material(O, E, nu, 1.0, C, tphi)
+        a = _disc(0.0, 0.0, 0.5, bm)
+        b = _disc(0.78 if mode == "shear" else 0.8, 0.0, 0.3, bm)
+        c = _disc(0.0, 0.9, 0.4, bm)
+        O.engines = mat.bonded_engines(1.1, 0.0)
+        O.dt = 1e-3
+        tmp = tempfile.mkdtemp()
+        rec = Recorder(O, _P(tmp), {}, [a, b, c], np.zeros(3))
+        rec.open(None)
+        O.step()
+        mat.finish_bonding(O, {"young": E, "poisson": nu, "cohesion": C, "tan_phi": tphi})
+        rec.init_bonds()
+        for i in (a, b, c):
+            O.bodies[i].state.blockedDOFs = "xyzXYZ"
+            O.bodies[i].state.vel = (0, 0, 0)
+        O.bodies[b].state.vel = vel
+        direct = None
+        for _ in range(6000):
+            O.step()
+            rec.watch(O.iter, 10**9)
+            ok = O.interactions.has(a, b) and O.interactions[a, b].isReal and \
+                not O.interactions[a, b].phys.cohesionBroken
+            if not ok and direct is None:
+                direct = O.iter
+            if direct is not None and O.iter > direct + 5:
+                break
+        rec.close()
+        ev = (_P(tmp) / "work" / "events.csv").read_text().splitlines()[1:]
+        out[mode] = {"direct": direct, "events": ev, "triggered": rec.n_triggered}
+    return out
+
+
 def case_walls():
     """DisplacementWall ramp, ForceWall acceleration and force * length, BoundRow bonded and
     soft, RotatingWall angle."""

@@ -100,3 +100,16 @@ def test_time_step_above_critical_is_refused(small_packing, tmp_path):
     failed = json.loads((tmp_path / "run" / "FAILED.json").read_text())
     assert "exceeds the critical step" in failed["cause"]
     assert not (tmp_path / "run" / "meta.json").exists()
+
+
+def test_bond_watch_records_each_break_at_its_step():
+    """Recorder.watch (C++ triggers after every step, no backstop scan) writes the break of a
+    pulled bond and of a sheared bond at the very step a direct check sees it, with its mode."""
+    r = run_case("bond_watch")
+    for mode, expect in (("tension", "tensile"), ("shear", "shear")):
+        d = r[mode]
+        assert d["direct"] is not None, mode
+        assert len(d["events"]) == 1, (mode, d)
+        step, *_rest, m = d["events"][0].split(",")
+        assert int(step) == d["direct"], (mode, d)
+        assert m == expect, (mode, d)
