@@ -52,15 +52,17 @@ def test_coupled_scene_runs_and_measures_viscosity(tmp_path):
     ts = pd.read_csv(tmp_path / "a" / "timeseries.csv")
     s = run_summary(ts, spec["block"]["width"] / spec["block"]["nx"])
     mu_run = spec["loading"]["differential_stress"] / (2.0 * s["rate"])
-    # measured at smoke size (8 x 9 particles, Morris viscosity): mu_run / mu = 0.55..0.75.
+    # measured at smoke size (8 x 9 particles, Morris viscosity): mu_run / mu = 0.55..0.75
+    # with K = 100 sigma_diff, 0.80 with K from the largest stress (100 x 450 Pa here).
     # This is the known deficit of the Morris (Laplacian) form at traction boundaries (its
     # normal viscous traction is mu dv_n/dn, half of 2 mu D_nn), NOT the 5 % target.
-    assert 0.45 < mu_run / spec["fluid"]["viscosity"] < 0.8, mu_run
+    assert 0.45 < mu_run / spec["fluid"]["viscosity"] < 0.85, mu_run
     assert s["rate_r2"] > 0.99
     # the side walls hold the differential stress only approximately at smoke size: measured
     # sigma_yy - sigma_xx in the steady half = 81 Pa for 100 applied (the filtered sigma_yy
-    # lags while the block dilates; 97.5 Pa at the quick size)
-    assert 70.0 < s["sigma_diff_measured"] < 105.0
+    # lags while the block dilates; 97.5 Pa at the quick size). With K from the largest stress
+    # (4.5 x stiffer here) 66 Pa at smoke size, 100.2..101.3 Pa in the quick grid (s >= 100)
+    assert 60.0 < s["sigma_diff_measured"] < 105.0
 
 
 def test_stepper_checkpoints_and_resume(tmp_path):
