@@ -38,9 +38,17 @@ def run(spec, out):
                           capture_output=True, text=True, timeout=300)
 
 
+def measured_viscosity(spec, out):
+    """mu = (measured sigma_yy - sigma_xx at the walls) / (2 d(eps_xx - eps_yy)/dt), Pa s."""
+    ts = pd.read_csv(out / "timeseries.csv")
+    s = run_summary(ts, spec["block"]["width"] / spec["block"]["nx"])
+    assert s["rate_r2"] > 0.99  # steady, linear strain after the compaction phase
+    return s["sigma_diff_measured"] / (2.0 * s["rate"]), s
+
+
 def test_coupled_scene_runs_and_measures_viscosity(tmp_path):
-    # pinned to Morris (config.yaml now uses "full"): this test documents Morris's deficit
-    spec = smoke_spec(**{"fluid.viscosity_model": "morris"})
+    spec = smoke_spec()
+    assert spec["fluid"]["viscosity_model"] == "full"
     r = run(spec, tmp_path / "a")
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
     meta = json.loads((tmp_path / "a" / "meta.json").read_text())
@@ -49,20 +57,24 @@ def test_coupled_scene_runs_and_measures_viscosity(tmp_path):
     assert meta["sph_plan"]["dt_criterion"] == "viscous"
     assert meta["particles_sph"] == 8 * 9 and meta["coupled_bodies"] > 0
     assert set(meta["cost_ms"]) == {"band", "exchange", "sph", "handback", "yade"}
-    ts = pd.read_csv(tmp_path / "a" / "timeseries.csv")
-    s = run_summary(ts, spec["block"]["width"] / spec["block"]["nx"])
-    mu_run = spec["loading"]["differential_stress"] / (2.0 * s["rate"])
-    # measured at smoke size (8 x 9 particles, Morris viscosity): mu_run / mu = 0.55..0.75
-    # with K = 100 sigma_diff, 0.80 with K from the largest stress (100 x 450 Pa here).
-    # This is the known deficit of the Morris (Laplacian) form at traction boundaries (its
-    # normal viscous traction is mu dv_n/dn, half of 2 mu D_nn), NOT the 5 % target.
-    assert 0.45 < mu_run / spec["fluid"]["viscosity"] < 0.85, mu_run
-    assert s["rate_r2"] > 0.99
-    # the side walls hold the differential stress only approximately at smoke size: measured
-    # sigma_yy - sigma_xx in the steady half = 81 Pa for 100 applied (the filtered sigma_yy
-    # lags while the block dilates; 97.5 Pa at the quick size). With K from the largest stress
-    # (4.5 x stiffer here) 66 Pa at smoke size, 100.2..101.3 Pa in the quick grid (s >= 100)
-    assert 60.0 < s["sigma_diff_measured"] < 105.0
+    mu_full, s = measured_viscosity(spec, tmp_path / "a")
+    # the side walls hold the requested differential stress (measured 99.9 of 100 Pa)
+    assert s["sigma_diff_measured"] == pytest.approx(spec["loading"]["differential_stress"],
+                                                     rel=0.03)
+    # 8 x 9 particles at the smoke preset's block Reynolds number 0.04 (quick: 0.01) is a
+    # coarse, partly inertial measurement: 1.14 measured here; the convergence benchmark at
+    # Re 0.01 (docs/results/coupling.csv) gives 5.9 / 2.0 / 1.2 % at 10 / 20 / 30 across. The
+    # 5 % target itself is checked on the quick grid (1.017..1.020, docs/results/).
+    assert abs(mu_full / spec["fluid"]["viscosity"] - 1.0) < 0.2, mu_full
+
+    # Morris's Laplacian form transmits mu dv_n/dn at a traction boundary, half the Newtonian
+    # 2 mu D_nn (derivation in sph_plugin/equations.py): the same scene measures half the
+    # viscosity (0.465 measured at this size; exactly 0.5 for a linear field)
+    morris = smoke_spec(**{"fluid.viscosity_model": "morris"})
+    r = run(morris, tmp_path / "m")
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    mu_morris, _ = measured_viscosity(morris, tmp_path / "m")
+    assert mu_morris / mu_full == pytest.approx(0.5, abs=0.1)
 
 
 def test_stepper_checkpoints_and_resume(tmp_path):
