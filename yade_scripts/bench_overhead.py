@@ -6,9 +6,11 @@ Usage: python yade_scripts/bench_overhead.py --threads N --steps S --out CSV [--
 One scene is built once (bonding step and a warm-up not timed); the variants then run in
 interleaved rounds of S steps on the same, continuing scene (bare, ours, bare, ours, ...), so
 that load from other jobs on a shared machine hits all variants alike. Per variant the CSV gets
-the median over rounds of wall and process CPU time (columns variant, particles, bonds, threads,
-steps, rounds, wall_s, cpu_s, us_per_particle_step, us_per_particle_step_cpu, overhead_vs_bare,
-overhead_vs_bare_cpu, full_scans, note). Variants:
+the best round's wall and process CPU time (columns variant, particles, bonds, threads, steps,
+rounds, wall_s, cpu_s, us_per_particle_step, us_per_particle_step_cpu, overhead_vs_bare,
+overhead_vs_bare_cpu), and, measured inside each round, the time of our Python between steps
+over the time inside ``O.step()`` (python_over_step_min / _median: the overhead a loaded
+machine cannot fake, since both are timed in the same loop), full_scans, note. Variants:
 - ``bare``: ``O.run(S)`` with no Python between steps (the Python thread sleeps in 1 ms polls);
 - ``runner``: the runner's per-step work as ``yade_scripts/run_scene.py`` does it: controllers,
   hooks (rotational damping at its default interval), ``O.step()``, ``Recorder.watch`` after
@@ -106,6 +108,9 @@ def main(argv=None) -> int:
           f"steps (legacy 10), {a.threads} thread(s)", flush=True)
     guards = spec["guards"]
 
+    in_step = [0.0]  # seconds inside O.step() of the current round (the rest is ours)
+    clock = time.perf_counter
+
     def ours(steps, scan_every_step=False):
         for _ in range(steps):
             step = O.iter
@@ -113,7 +118,9 @@ def main(argv=None) -> int:
                 c.apply(O, step)
             for h in hooks:
                 h.apply(O, step)
+            t = clock()
             O.step()
+            in_step[0] += clock() - t
             step = O.iter
             rec.watch(step, 1 if scan_every_step else 50)
             if step % 50 == 0:
@@ -126,7 +133,9 @@ def main(argv=None) -> int:
             for c in ctrls:
                 c.apply(O, step)
             legacy_rd.apply(O, step)
+            t = clock()
             O.step()
+            in_step[0] += clock() - t
             step = O.iter
             if step % every == 0:
                 legacy_scan(rec, step)
@@ -136,9 +145,11 @@ def main(argv=None) -> int:
     def bare(steps):
         for c in ctrls:  # the controllers' velocities/forces are constant within a round
             c.apply(O, O.iter)
+        t = clock()
         O.run(steps)
         while O.running:
             time.sleep(0.001)
+        in_step[0] += clock() - t
 
     run = {"bare": bare, "runner": ours,
            "runner_scan_every_step": lambda s: ours(s, True),
@@ -154,9 +165,11 @@ def main(argv=None) -> int:
         for variant in fast + (slow if r == 0 else []):
             s0 = rec.n_scans
             rec.rebind(O)  # re-arms the trigger; counters restart
+            in_step[0] = 0.0
             t, c = time.perf_counter(), time.process_time()
             run[variant](a.steps)
-            times.setdefault(variant, []).append((time.perf_counter() - t, time.process_time() - c))
+            times.setdefault(variant, []).append((time.perf_counter() - t, time.process_time() - c,
+                                                  in_step[0]))
             scans.setdefault(variant, []).append(rec.n_scans)
             del s0
             print(f"[bench] round {r} {variant}: wall {times[variant][-1][0]:.3f} s, cpu "
@@ -165,9 +178,11 @@ def main(argv=None) -> int:
                   f"bonds broken so far {int((~rec.active).sum())}", flush=True)
     rec.close()
     rows = []
-    med = {v: (statistics.median(x[0] for x in ts), statistics.median(x[1] for x in ts))
-           for v, ts in times.items()}
+    # best (least disturbed) round of each variant; the share of our Python per round is
+    # measured inside the same round (time outside O.step / time inside), robust to load drift
+    med = {v: (min(x[0] for x in ts), min(x[1] for x in ts)) for v, ts in times.items()}
     for v, (wall, cpu) in med.items():
+        ratio = [(x[0] - x[2]) / x[2] for x in times[v]]
         us, usc = wall / (a.steps * n) * 1e6, cpu / (a.steps * n) * 1e6
         rows.append({"variant": v, "particles": n, "bonds": nb, "threads": a.threads,
                      "steps": a.steps, "rounds": len(times[v]), "wall_s": round(wall, 3),
@@ -175,6 +190,8 @@ def main(argv=None) -> int:
                      "us_per_particle_step_cpu": round(usc, 4),
                      "overhead_vs_bare": round(wall / med["bare"][0] - 1, 4),
                      "overhead_vs_bare_cpu": round(cpu / med["bare"][1] - 1, 4),
+                     "python_over_step_min": round(min(ratio), 4),
+                     "python_over_step_median": round(statistics.median(ratio), 4),
                      "full_scans": statistics.median(scans[v]),
                      "rot_damping_every": rd.every if v.startswith("runner") else
                      (10 if v.startswith("legacy") else ""),

@@ -172,7 +172,9 @@ def build_bonded_biaxial(spec, O, packing) -> dict:
         "walls": {"bottom": [bottom, 1, t], "top": [top, 1, -t], "left": [left, 0, t, 1],
                   "right": [right, 0, -t, 1]},
         "wall_half": t, "particle_ids": pids, "tags": [0] * len(pids), "height0": h,
-        "width": w, "bond_constants": consts, "domain": [-w, 2 * w, -h, 2 * h],
+        # wide in x: at zero confinement the force-free side walls drift off after failure and
+        # debris follows them (a w14 unconfined run left [-w, 2w] at 86 % of its steps)
+        "width": w, "bond_constants": consts, "domain": [-3 * w, 4 * w, -h, 2 * h],
     }
 
 

@@ -72,7 +72,7 @@ rule dem_overhead:
     params:
         script=ROOT / "yade_scripts/bench_overhead.py",
         steps=100,
-        rounds=3,
+        rounds=5,
         py=PY,
     log:
         "results/benchmarks/dem_overhead.log",
