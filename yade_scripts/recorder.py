@@ -82,6 +82,7 @@ class Recorder:
         self._refs, self._phys, self._law, self._wall_ids = [], [], None, []
         self._last_real, self._last_dissip = 0, 0.0
         self.n_scans = self.n_triggered = self.n_trig_tensile = self.n_trig_shear = 0
+        self.n_deferred, self._pending, self._tokens = 0, False, self.SHEAR_BURST
         self.ts_path = self.work / "timeseries.csv"
         self.ev_path = self.work / "events.csv"
         self.ts_cols = ["step", "time"]
@@ -148,6 +149,7 @@ class Recorder:
         self._last_real = self._count_real()
         self._last_dissip = self._law.plasticDissipation() if self._law is not None else 0.0
         self.n_scans = self.n_triggered = self.n_trig_tensile = self.n_trig_shear = 0
+        self.n_deferred, self._pending, self._tokens = 0, False, self.SHEAR_BURST
 
     def _count_real(self) -> int:
         """Real interactions not involving a wall (wall contacts open and close all the time
@@ -155,26 +157,45 @@ class Recorder:
         inter = self.O.interactions
         return inter.countReal() - sum(len(inter.withBody(w)) for w in self._wall_ids)
 
+    # share of steps that may run a triggered shear check (token bucket, burst SHEAR_BURST): in
+    # sliding phases the dissipation trigger fires at 45-70 % of steps (frictional contacts slide
+    # too); above the share, the check is deferred to the next token or the backstop
+    SHEAR_SCAN_SHARE = 0.05
+    SHEAR_BURST = 20.0
+
     def watch(self, step: int, every: int) -> int:
         """Called after every step; records the bonds broken in it. Two cheap C++ triggers:
         fewer real particle-particle interactions than after the last step (a bond broken in
-        tension is erased; ``countReal`` ~0.01 us per interaction) -> the tensile check; more
-        plastic shear dissipation in the CohesionMoment law (a bond broken in shear slides at
-        once) -> the shear check. Both checks every ``every`` steps in any case (backstop: a
-        tensile break in the same step as a new contact; a shear break of a bond in tension
-        dissipates nothing, its pair is erased one step later)."""
+        tension is erased; ``countReal`` ~0.01 us per interaction) -> the tensile check, always
+        at once; more plastic shear dissipation in the CohesionMoment law (a bond broken in
+        shear slides at once) -> the shear check, at once while it fires on at most
+        ``SHEAR_SCAN_SHARE`` of the steps, else deferred (then the event's step is that of the
+        check, at most ``every`` late). Both checks every ``every`` steps in any case (backstop:
+        a tensile break in the same step as a new contact; a shear break of a bond in tension
+        dissipates nothing, its pair is erased one step later). Counters (n_triggered,
+        n_trig_tensile, n_trig_shear, n_deferred) go to meta.json."""
         if not len(self._idx):
             return 0
         n_real = self._count_real()
         dissip = self._law.plasticDissipation() if self._law is not None else 0.0
         tens, shear = n_real < self._last_real, dissip > self._last_dissip
         self._last_real, self._last_dissip = n_real, dissip
+        self._tokens = min(self.SHEAR_BURST, self._tokens + self.SHEAR_SCAN_SHARE)
         if step % every == 0:
+            self._pending = False
             return self.scan_bonds(step)
+        self.n_trig_tensile += tens
+        self.n_trig_shear += shear
+        if shear or self._pending:
+            if self._tokens >= 1.0:
+                self._tokens -= 1.0
+                self._pending, shear = False, True
+            else:
+                self.n_deferred += shear and not self._pending
+                self._pending = True
+                shear = False
         if tens or shear:
             self.n_triggered += 1
-            self.n_trig_tensile += tens
-            self.n_trig_shear += shear
             return self.scan_bonds(step, tensile=tens, shear=shear)
         return 0
 

@@ -257,7 +257,8 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
         "threads": threads,
         "hook_seconds": {type(h).__name__: getattr(h, "seconds", None) for h in hooks},
         "bond_scans": {"scans": rec.n_scans, "triggered": rec.n_triggered,
-                       "tensile_trigger": rec.n_trig_tensile, "shear_trigger": rec.n_trig_shear},
+                       "tensile_trigger": rec.n_trig_tensile, "shear_trigger": rec.n_trig_shear,
+                       "shear_deferred": rec.n_deferred},
         **(stepper.meta() if stepper is not None else {}),
     }
 
