@@ -150,6 +150,8 @@ def resolution_rows(tension: pd.DataFrame, biaxial: pd.DataFrame) -> pd.DataFram
     out = []
     for w in sorted(biaxial["width"].unique()):
         t, b = tension[tension["width"] == w], biaxial[biaxial["width"] == w]
+        if not len(t) or not len(b):
+            continue  # a size without both kinds of runs (partial results)
         r = bonded_rows(t, b)
         runs = pd.concat([t, b])
         r.insert(1, "width", float(w))

@@ -99,3 +99,30 @@ def test_bonded_curves_signs():
     assert b["sigma_3_at_peak"] == pytest.approx(0.01)
     tc = tension_curve(ts, 10.0)
     assert tc["stress"].max() == pytest.approx(s1.max())
+
+
+def test_resolution_rows_per_width_mean_std_and_wall_time():
+    """Per sample width: MC fit per seed, mean/std over seeds, wall time per run."""
+    from analysis.bonded import resolution_rows
+
+    rows_t, rows_b = [], []
+    for w, ucs in ((10.0, 0.10), (20.0, 0.12)):
+        for seed, d in ((1, -0.01), (2, 0.0), (3, 0.01)):
+            base = {"preset": "quick", "seed": seed, "cohesion_micro": 0.01, "width": w,
+                    "n_particles": int(w * w * 1.8), "wall_s": w}
+            rows_t.append({**base, "scene": "t", "peak_stress": 0.02 + d, "young_modulus": 1.5})
+            for s3 in (0.0, 0.01, 0.02):
+                rows_b.append({**base, "scene": "b", "confining_stress": s3,
+                               "sigma_3_at_peak": s3, "peak_stress": ucs + d + 3.0 * s3,
+                               "young_modulus": 2.7, "peak_reached": True})
+    r = resolution_rows(pd.DataFrame(rows_t), pd.DataFrame(rows_b))
+    assert sorted(r["width"].unique()) == [10.0, 20.0]
+    ucs = r[r["property"] == "ucs"].set_index("width")
+    assert ucs.loc[10.0, "value"] == pytest.approx(0.10)
+    assert ucs.loc[20.0, "value"] == pytest.approx(0.12)
+    assert ucs.loc[20.0, "std"] == pytest.approx(0.01)
+    assert (ucs["n_seeds"] == 3).all()
+    phi = r[r["property"] == "friction_angle_deg"]
+    assert phi["value"].to_numpy() == pytest.approx([30.0, 30.0])  # N = 3 -> phi = 30 deg
+    assert ucs.loc[20.0, "wall_s_per_run_mean"] == pytest.approx(20.0)
+    assert ucs.loc[20.0, "n_runs_total"] == 12
