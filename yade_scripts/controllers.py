@@ -187,3 +187,21 @@ class RotatingWall:
 def wall_reaction(O, body_id: int, axis: int) -> float:
     """Force the particles exert on a wall along ``axis`` (YADE's force on the body)."""
     return float(O.forces.f(body_id)[axis])
+
+
+def pure_shear(info: dict, loading: dict) -> list:
+    """Pure shear composed from the walls above: left/right walls move apart at
+    ``strain_rate * width0 / 2`` each (after the t0..t1 ramp), top/bottom walls are pushed with
+    ``confining_stress x`` the current left-right distance (ramped in over t0). ``info["walls"]``
+    holds [body id, axis, face offset, ...] for left, right, bottom, top."""
+    wl = info["walls"]
+    v = 0.5 * loading["strain_rate"] * info["width0"]
+    t = info["wall_half"]
+    lids = (wl["left"][0], wl["right"][0])
+    t0, t1 = loading["t0"], loading["t1"]
+    ctrls = [DisplacementWall("left", wl["left"][0], 0, -v, t0, t1),
+             DisplacementWall("right", wl["right"][0], 0, v, t0, t1)]
+    for name, sign in (("bottom", 1.0), ("top", -1.0)):
+        ctrls.append(ForceWall(name, wl[name][0], 1, sign, 0.0, loading["confining_stress"],
+                               t0, lids, 0, 2 * t))
+    return ctrls

@@ -109,19 +109,7 @@ def build_viscous_pure_shear(spec, O, packing) -> dict:
 
 
 def attach_viscous_pure_shear(spec, info) -> list:
-    ld = spec["loading"]
-    wl = info["walls"]
-    v = 0.5 * ld["strain_rate"] * info["width0"]
-    t = info["wall_half"]
-    lids = (wl["left"][0], wl["right"][0])
-    ctrls = [
-        ctl.DisplacementWall("left", wl["left"][0], 0, -v, ld["t0"], ld["t1"]),
-        ctl.DisplacementWall("right", wl["right"][0], 0, v, ld["t0"], ld["t1"]),
-    ]
-    for name, sign in (("bottom", 1.0), ("top", -1.0)):
-        ctrls.append(ctl.ForceWall(name, wl[name][0], 1, sign, 0.0, ld["confining_stress"],
-                                   ld["t0"], lids, 0, 2 * t))
-    return ctrls
+    return ctl.pure_shear(info, spec["loading"])
 
 
 def hooks_viscous_pure_shear(spec, info, O) -> list:
