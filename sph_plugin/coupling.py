@@ -53,7 +53,7 @@ import numpy as np
 from . import equations as eq
 from . import kernels
 from .config import SPHConfig
-from .neighbours import CellGrid, NeighbourList, bin_particles
+from .neighbours import CellGrid, NeighbourList, bin_particles, cell_coords
 from .state import FLUID, VIRTUAL, ParticleState
 from .timestep import estimate_dt
 
@@ -69,23 +69,7 @@ def _band_mask(xc, reach, xf, lo, inv_cell, ncell, periodic, box, cell_of, cell_
     nc, dim = xc.shape
     for c in range(nc):
         mask[c] = 0
-        k0 = 0
-        k1 = 0
-        k2 = 0
-        for d in range(dim):
-            k = int(math.floor((xc[c, d] - lo[d]) * inv_cell[d]))
-            if periodic[d]:
-                k = k % ncell[d]
-            elif k < 0:
-                k = 0
-            elif k >= ncell[d]:
-                k = ncell[d] - 1
-            if d == 0:
-                k0 = k
-            elif d == 1:
-                k1 = k
-            else:
-                k2 = k
+        k0, k1, k2 = cell_coords(xc, c, lo, inv_cell, ncell, periodic)
         r2max = reach[c] * reach[c]
         span0 = 1 if ncell[0] >= 3 or not periodic[0] else 0
         span1 = (1 if ncell[1] >= 3 or not periodic[1] else 0) if dim > 1 else 0
@@ -172,23 +156,7 @@ def _dem_contacts(kind, xf, vf, mf, rs, xb, vb, rb, m_band, kn, gn, periodic, bo
         for d in range(3):
             fout[k, d] = 0.0
     for k in range(m_band):
-        kk0 = 0
-        kk1 = 0
-        kk2 = 0
-        for d in range(dim):
-            q = int(math.floor((xb[k, d] - lo[d]) * inv_cell[d]))
-            if periodic[d]:
-                q = q % ncell[d]
-            elif q < 0:
-                q = 0
-            elif q >= ncell[d]:
-                q = ncell[d] - 1
-            if d == 0:
-                kk0 = q
-            elif d == 1:
-                kk1 = q
-            else:
-                kk2 = q
+        kk0, kk1, kk2 = cell_coords(xb, k, lo, inv_cell, ncell, periodic)
         span0 = 1 if ncell[0] >= 3 or not periodic[0] else 0
         span1 = (1 if ncell[1] >= 3 or not periodic[1] else 0) if dim > 1 else 0
         span2 = (1 if ncell[2] >= 3 or not periodic[2] else 0) if dim > 2 else 0

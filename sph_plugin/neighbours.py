@@ -62,6 +62,31 @@ class CellGrid:
         return int(self.ncell.prod())
 
 
+@nb.njit(cache=True, inline="always")
+def cell_coords(x, i, lo, inv_cell, ncell, periodic):
+    """Integer cell coordinates (k0, k1, k2) of row i of x [m]: wrapped in periodic directions,
+    clamped to the grid otherwise (unused directions are 0)."""
+    dim = x.shape[1]
+    k0 = 0
+    k1 = 0
+    k2 = 0
+    for d in range(dim):
+        k = int(math.floor((x[i, d] - lo[d]) * inv_cell[d]))
+        if periodic[d]:
+            k = k % ncell[d]
+        elif k < 0:
+            k = 0
+        elif k >= ncell[d]:
+            k = ncell[d] - 1
+        if d == 0:
+            k0 = k
+        elif d == 1:
+            k1 = k
+        else:
+            k2 = k
+    return k0, k1, k2
+
+
 @nb.njit(cache=True)
 def bin_particles(x, lo, inv_cell, ncell, periodic, cell_of, cell_start, order):
     """Counting sort of particles into cells.
@@ -74,23 +99,7 @@ def bin_particles(x, lo, inv_cell, ncell, periodic, cell_of, cell_start, order):
     for c in range(n_cells + 1):
         cell_start[c] = 0
     for i in range(n):
-        k0 = 0
-        k1 = 0
-        k2 = 0
-        for d in range(dim):
-            k = int(math.floor((x[i, d] - lo[d]) * inv_cell[d]))
-            if periodic[d]:
-                k = k % ncell[d]
-            elif k < 0:
-                k = 0
-            elif k >= ncell[d]:
-                k = ncell[d] - 1
-            if d == 0:
-                k0 = k
-            elif d == 1:
-                k1 = k
-            else:
-                k2 = k
+        k0, k1, k2 = cell_coords(x, i, lo, inv_cell, ncell, periodic)
         c = (k2 * ncell[1] + k1) * ncell[0] + k0
         cell_of[i] = c
         cell_start[c + 1] += 1
