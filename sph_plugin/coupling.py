@@ -53,7 +53,7 @@ import numpy as np
 from . import equations as eq
 from . import kernels
 from .config import SPHConfig
-from .neighbours import CellGrid, NeighbourList, bin_particles, cell_coords
+from .neighbours import bin_particles, cell_coords, grid_and_list
 from .state import FLUID, VIRTUAL, ParticleState
 from .timestep import estimate_dt
 
@@ -355,13 +355,8 @@ class CouplingBridge:
         )
         dom = cfg.domain
         self.kid = kernels.kernel_id(cfg.kernel)
-        self.support = kernels.support_radius(self.kid, cfg.h)
-        skin = cfg.skin_fraction * self.support
-        for d in range(dim):
-            if dom.periodic[d]:
-                skin = min(skin, max((dom.hi[d] - dom.lo[d]) / 3.0 - self.support, 0.0))
-        self.grid = CellGrid(dom.lo, dom.hi, dom.periodic, self.support + skin)
-        self.nlist = NeighbourList(self.grid, cap, self.kid, cfg.h, skin=skin)
+        self.support, skin, self.grid, self.nlist = grid_and_list(
+            dom, self.kid, cfg.h, cfg.skin_fraction, cap)
         self.w0 = kernels.sigma(self.kid, dim) / cfg.h**dim * kernels.shape(self.kid, dim, 0.0)
         self.b = cfg.tait_b
         self.visc_id = eq.VISCOSITY_IDS[cfg.viscosity]

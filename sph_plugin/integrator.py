@@ -24,7 +24,7 @@ from . import guards as gd
 from . import kernels
 from . import stepper as sp
 from .config import SPHConfig
-from .neighbours import CellGrid, NeighbourList
+from .neighbours import grid_and_list
 from .state import FLUID, ParticleState
 from .timestep import CRITERIA, estimate_dt
 
@@ -62,14 +62,8 @@ class Solver:
         self.dim = state.dim
         n, dim = state.n, state.dim
         self.kid = kernels.kernel_id(cfg.kernel)
-        self.support = kernels.support_radius(self.kid, cfg.h)
-        skin = cfg.skin_fraction * self.support
-        for d in range(dim):
-            if dom.periodic[d]:
-                # the cell grid needs >= 3 cells of support + skin along a periodic direction
-                skin = min(skin, max((dom.hi[d] - dom.lo[d]) / 3.0 - self.support, 0.0))
-        self.grid = CellGrid(dom.lo, dom.hi, dom.periodic, self.support + skin)
-        self.nlist = NeighbourList(self.grid, n, self.kid, cfg.h, skin=skin)
+        self.support, skin, self.grid, self.nlist = grid_and_list(
+            dom, self.kid, cfg.h, cfg.skin_fraction, n)
         self.w0 = kernels.sigma(self.kid, dim) / cfg.h**dim * kernels.shape(self.kid, dim, 0.0)
         self.b = cfg.tait_b
         self.visc_id = eq.VISCOSITY_IDS[cfg.viscosity]

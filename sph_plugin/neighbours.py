@@ -382,3 +382,17 @@ class NeighbourList:
         arrays = (self.cell_of, self.cell_start, self.order, self.ncand, self.nn, self.x_ref,
                   self.cand, self.nbr, self.ndx, self.nw, self.nf)
         return sum(a.nbytes for a in arrays)
+
+
+def grid_and_list(domain, kid: int, h: float, skin_fraction: float, capacity: int):
+    """Cell grid and Verlet list for kernel ``kid`` of smoothing length ``h`` [m] on ``domain``.
+
+    The skin is ``skin_fraction`` x the kernel support, reduced along periodic directions so that
+    the grid keeps >= 3 cells of support + skin there. Returns (support, skin, grid, nlist)."""
+    support = kernels.support_radius(kid, h)
+    skin = skin_fraction * support
+    for d in range(domain.dim):
+        if domain.periodic[d]:
+            skin = min(skin, max((domain.hi[d] - domain.lo[d]) / 3.0 - support, 0.0))
+    grid = CellGrid(domain.lo, domain.hi, domain.periodic, support + skin)
+    return support, skin, grid, NeighbourList(grid, capacity, kid, h, skin=skin)
