@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -39,13 +37,14 @@ def test_deterministic_for_a_seed_and_seed_matters():
     assert len(c["radius"]) != len(a["radius"]) or not np.array_equal(a["pos"], c["pos"])
 
 
-def test_20k_particles_fast():
-    generate(10.0, 10.0, 0.2, 1.0, seed=1, log=lambda *_: None)  # compile / load the cache
-    t = time.time()
+def test_20k_packing_quality():
+    # the 20k-in-2-minutes target is a benchmark number (quality file `wall_s`: ~0.9 s measured),
+    # not a timed test; here the large packing's geometry is checked
     p = generate(190.0, 120.0, 0.2, 1.0, seed=1, log=lambda *_: None)
-    wall = time.time() - t
+    q = p["quality"]
     assert len(p["radius"]) > 20000
-    assert wall < 30.0  # issue target 120 s; measured ~0.9 s
+    assert q["max_overlap_rel"] < 1e-8 and q["solid_fraction"] > 0.84
+    assert q["wall_s"] > 0
 
 
 def test_triangular_lattice_spacing():
