@@ -43,17 +43,18 @@ scenes:
   # a confining stress (the thesis's ch. 7 loading). Variant names: r<rate>.s<seed>.
   viscous_calibration:
     family: viscous_pure_shear
-    base:
+    base: &viscous_base
       seed: 1
       packing: {width: 40.0, height: 40.0, r_min: 0.2, r_max: 1.0}
-      material: {young: 1.0, density: 1.0, stiffness: 1.0, viscosity: 0.1, cutoff: 1.0}
+      material: &viscous_material {young: 1.0, density: 1.0, stiffness: 1.0, viscosity: 0.1,
+                                   cutoff: 1.0}
       loading: {strain_rate: 1.0e-3, t0: 1000, t1: 2000, confining_stress: 0.02,
                 wall_mass: 1.0, final_strain: 0.08}
       run: {steps: 1, dt_factor: 0.2, newton_damping: 0.0, record_every: 50,
             events_every: 1000, snapshot_every: 0, vtk_every: 0, checkpoint_every: 0,
             keep_checkpoints: 1, progress_seconds: 30, max_steps: 2000000, max_wall_s: 86400}
       guards: {max_speed: 1.0}
-    presets:
+    presets: &viscous_presets
       smoke:
         packing: {width: 16.0, height: 16.0}
         loading: {final_strain: 0.02, t0: 500, t1: 1000}
@@ -62,6 +63,102 @@ scenes:
       paper:
         packing: {width: 80.0, height: 80.0}
         loading: {final_strain: 0.15}
+    # smoke: the four rates x three seeds at one size; quick/paper also at ~0.7x and 0.5x of the
+    # preset's width (issue 4 item 5, results/calibration/viscous_resolution.csv);
+    # materials.csv uses the preset's own size (the r<rate>.s<seed> variants)
+    preset_variants:
+      smoke:
+        [r1.0e-4.s1, r2.0e-4.s1, r4.0e-4.s1, r8.0e-4.s1, r1.0e-4.s2, r2.0e-4.s2,
+         r4.0e-4.s2, r8.0e-4.s2, r1.0e-4.s3, r2.0e-4.s3, r4.0e-4.s3, r8.0e-4.s3]
+      quick:
+        [r1.0e-4.s1, r2.0e-4.s1, r4.0e-4.s1, r8.0e-4.s1, r1.0e-4.s2, r2.0e-4.s2,
+         r4.0e-4.s2, r8.0e-4.s2, r1.0e-4.s3, r2.0e-4.s3, r4.0e-4.s3, r8.0e-4.s3,
+         w28.r1.0e-4.s1, w28.r2.0e-4.s1, w28.r4.0e-4.s1, w28.r8.0e-4.s1, w28.r1.0e-4.s2,
+         w28.r2.0e-4.s2, w28.r4.0e-4.s2, w28.r8.0e-4.s2, w28.r1.0e-4.s3, w28.r2.0e-4.s3,
+         w28.r4.0e-4.s3, w28.r8.0e-4.s3, w20.r1.0e-4.s1, w20.r2.0e-4.s1, w20.r4.0e-4.s1,
+         w20.r8.0e-4.s1, w20.r1.0e-4.s2, w20.r2.0e-4.s2, w20.r4.0e-4.s2, w20.r8.0e-4.s2,
+         w20.r1.0e-4.s3, w20.r2.0e-4.s3, w20.r4.0e-4.s3, w20.r8.0e-4.s3]
+      paper:
+        [r1.0e-4.s1, r2.0e-4.s1, r4.0e-4.s1, r8.0e-4.s1, r1.0e-4.s2, r2.0e-4.s2,
+         r4.0e-4.s2, r8.0e-4.s2, r1.0e-4.s3, r2.0e-4.s3, r4.0e-4.s3, r8.0e-4.s3,
+         w56.r1.0e-4.s1, w56.r2.0e-4.s1, w56.r4.0e-4.s1, w56.r8.0e-4.s1, w56.r1.0e-4.s2,
+         w56.r2.0e-4.s2, w56.r4.0e-4.s2, w56.r8.0e-4.s2, w56.r1.0e-4.s3, w56.r2.0e-4.s3,
+         w56.r4.0e-4.s3, w56.r8.0e-4.s3, w40.r1.0e-4.s1, w40.r2.0e-4.s1, w40.r4.0e-4.s1,
+         w40.r8.0e-4.s1, w40.r1.0e-4.s2, w40.r2.0e-4.s2, w40.r4.0e-4.s2, w40.r8.0e-4.s2,
+         w40.r1.0e-4.s3, w40.r2.0e-4.s3, w40.r4.0e-4.s3, w40.r8.0e-4.s3]
+    variants:
+      r1.0e-4.s1: {seed: 1, loading: {strain_rate: 1.0e-4}}
+      r2.0e-4.s1: {seed: 1, loading: {strain_rate: 2.0e-4}}
+      r4.0e-4.s1: {seed: 1, loading: {strain_rate: 4.0e-4}}
+      r8.0e-4.s1: {seed: 1, loading: {strain_rate: 8.0e-4}}
+      r1.0e-4.s2: {seed: 2, loading: {strain_rate: 1.0e-4}}
+      r2.0e-4.s2: {seed: 2, loading: {strain_rate: 2.0e-4}}
+      r4.0e-4.s2: {seed: 2, loading: {strain_rate: 4.0e-4}}
+      r8.0e-4.s2: {seed: 2, loading: {strain_rate: 8.0e-4}}
+      r1.0e-4.s3: {seed: 3, loading: {strain_rate: 1.0e-4}}
+      r2.0e-4.s3: {seed: 3, loading: {strain_rate: 2.0e-4}}
+      r4.0e-4.s3: {seed: 3, loading: {strain_rate: 4.0e-4}}
+      r8.0e-4.s3: {seed: 3, loading: {strain_rate: 8.0e-4}}
+      # resolution x seed study: square samples of width W (~W/1.2 discs across)
+      w20.r1.0e-4.s1: {seed: 1, packing: {width: 20.0, height: 20.0}, loading: {strain_rate: 1.0e-4}}
+      w20.r2.0e-4.s1: {seed: 1, packing: {width: 20.0, height: 20.0}, loading: {strain_rate: 2.0e-4}}
+      w20.r4.0e-4.s1: {seed: 1, packing: {width: 20.0, height: 20.0}, loading: {strain_rate: 4.0e-4}}
+      w20.r8.0e-4.s1: {seed: 1, packing: {width: 20.0, height: 20.0}, loading: {strain_rate: 8.0e-4}}
+      w20.r1.0e-4.s2: {seed: 2, packing: {width: 20.0, height: 20.0}, loading: {strain_rate: 1.0e-4}}
+      w20.r2.0e-4.s2: {seed: 2, packing: {width: 20.0, height: 20.0}, loading: {strain_rate: 2.0e-4}}
+      w20.r4.0e-4.s2: {seed: 2, packing: {width: 20.0, height: 20.0}, loading: {strain_rate: 4.0e-4}}
+      w20.r8.0e-4.s2: {seed: 2, packing: {width: 20.0, height: 20.0}, loading: {strain_rate: 8.0e-4}}
+      w20.r1.0e-4.s3: {seed: 3, packing: {width: 20.0, height: 20.0}, loading: {strain_rate: 1.0e-4}}
+      w20.r2.0e-4.s3: {seed: 3, packing: {width: 20.0, height: 20.0}, loading: {strain_rate: 2.0e-4}}
+      w20.r4.0e-4.s3: {seed: 3, packing: {width: 20.0, height: 20.0}, loading: {strain_rate: 4.0e-4}}
+      w20.r8.0e-4.s3: {seed: 3, packing: {width: 20.0, height: 20.0}, loading: {strain_rate: 8.0e-4}}
+      w28.r1.0e-4.s1: {seed: 1, packing: {width: 28.0, height: 28.0}, loading: {strain_rate: 1.0e-4}}
+      w28.r2.0e-4.s1: {seed: 1, packing: {width: 28.0, height: 28.0}, loading: {strain_rate: 2.0e-4}}
+      w28.r4.0e-4.s1: {seed: 1, packing: {width: 28.0, height: 28.0}, loading: {strain_rate: 4.0e-4}}
+      w28.r8.0e-4.s1: {seed: 1, packing: {width: 28.0, height: 28.0}, loading: {strain_rate: 8.0e-4}}
+      w28.r1.0e-4.s2: {seed: 2, packing: {width: 28.0, height: 28.0}, loading: {strain_rate: 1.0e-4}}
+      w28.r2.0e-4.s2: {seed: 2, packing: {width: 28.0, height: 28.0}, loading: {strain_rate: 2.0e-4}}
+      w28.r4.0e-4.s2: {seed: 2, packing: {width: 28.0, height: 28.0}, loading: {strain_rate: 4.0e-4}}
+      w28.r8.0e-4.s2: {seed: 2, packing: {width: 28.0, height: 28.0}, loading: {strain_rate: 8.0e-4}}
+      w28.r1.0e-4.s3: {seed: 3, packing: {width: 28.0, height: 28.0}, loading: {strain_rate: 1.0e-4}}
+      w28.r2.0e-4.s3: {seed: 3, packing: {width: 28.0, height: 28.0}, loading: {strain_rate: 2.0e-4}}
+      w28.r4.0e-4.s3: {seed: 3, packing: {width: 28.0, height: 28.0}, loading: {strain_rate: 4.0e-4}}
+      w28.r8.0e-4.s3: {seed: 3, packing: {width: 28.0, height: 28.0}, loading: {strain_rate: 8.0e-4}}
+      w40.r1.0e-4.s1: {seed: 1, packing: {width: 40.0, height: 40.0}, loading: {strain_rate: 1.0e-4}}
+      w40.r2.0e-4.s1: {seed: 1, packing: {width: 40.0, height: 40.0}, loading: {strain_rate: 2.0e-4}}
+      w40.r4.0e-4.s1: {seed: 1, packing: {width: 40.0, height: 40.0}, loading: {strain_rate: 4.0e-4}}
+      w40.r8.0e-4.s1: {seed: 1, packing: {width: 40.0, height: 40.0}, loading: {strain_rate: 8.0e-4}}
+      w40.r1.0e-4.s2: {seed: 2, packing: {width: 40.0, height: 40.0}, loading: {strain_rate: 1.0e-4}}
+      w40.r2.0e-4.s2: {seed: 2, packing: {width: 40.0, height: 40.0}, loading: {strain_rate: 2.0e-4}}
+      w40.r4.0e-4.s2: {seed: 2, packing: {width: 40.0, height: 40.0}, loading: {strain_rate: 4.0e-4}}
+      w40.r8.0e-4.s2: {seed: 2, packing: {width: 40.0, height: 40.0}, loading: {strain_rate: 8.0e-4}}
+      w40.r1.0e-4.s3: {seed: 3, packing: {width: 40.0, height: 40.0}, loading: {strain_rate: 1.0e-4}}
+      w40.r2.0e-4.s3: {seed: 3, packing: {width: 40.0, height: 40.0}, loading: {strain_rate: 2.0e-4}}
+      w40.r4.0e-4.s3: {seed: 3, packing: {width: 40.0, height: 40.0}, loading: {strain_rate: 4.0e-4}}
+      w40.r8.0e-4.s3: {seed: 3, packing: {width: 40.0, height: 40.0}, loading: {strain_rate: 8.0e-4}}
+      w56.r1.0e-4.s1: {seed: 1, packing: {width: 56.0, height: 56.0}, loading: {strain_rate: 1.0e-4}}
+      w56.r2.0e-4.s1: {seed: 1, packing: {width: 56.0, height: 56.0}, loading: {strain_rate: 2.0e-4}}
+      w56.r4.0e-4.s1: {seed: 1, packing: {width: 56.0, height: 56.0}, loading: {strain_rate: 4.0e-4}}
+      w56.r8.0e-4.s1: {seed: 1, packing: {width: 56.0, height: 56.0}, loading: {strain_rate: 8.0e-4}}
+      w56.r1.0e-4.s2: {seed: 2, packing: {width: 56.0, height: 56.0}, loading: {strain_rate: 1.0e-4}}
+      w56.r2.0e-4.s2: {seed: 2, packing: {width: 56.0, height: 56.0}, loading: {strain_rate: 2.0e-4}}
+      w56.r4.0e-4.s2: {seed: 2, packing: {width: 56.0, height: 56.0}, loading: {strain_rate: 4.0e-4}}
+      w56.r8.0e-4.s2: {seed: 2, packing: {width: 56.0, height: 56.0}, loading: {strain_rate: 8.0e-4}}
+      w56.r1.0e-4.s3: {seed: 3, packing: {width: 56.0, height: 56.0}, loading: {strain_rate: 1.0e-4}}
+      w56.r2.0e-4.s3: {seed: 3, packing: {width: 56.0, height: 56.0}, loading: {strain_rate: 2.0e-4}}
+      w56.r4.0e-4.s3: {seed: 3, packing: {width: 56.0, height: 56.0}, loading: {strain_rate: 4.0e-4}}
+      w56.r8.0e-4.s3: {seed: 3, packing: {width: 56.0, height: 56.0}, loading: {strain_rate: 8.0e-4}}
+
+  # Experiment (issue 4, docs/calibration.md): dashpot length (r1 + r2) / 2 as the thesis's text
+  # writes (D_ij = (R_i + R_j)/2), against r1 + r2 of ESyS's LinearDashpot source (our default).
+  # Same packings, rates and seeds as viscous_calibration at the preset's size; its own target
+  # results/calibration/viscous_dashpot_experiment.csv, not part of 'all'.
+  viscous_dashpot_half:
+    family: viscous_pure_shear
+    base:
+      <<: *viscous_base
+      material: {<<: *viscous_material, dash_half: true}
+    presets: *viscous_presets
     variants:
       r1.0e-4.s1: {seed: 1, loading: {strain_rate: 1.0e-4}}
       r2.0e-4.s1: {seed: 1, loading: {strain_rate: 2.0e-4}}
@@ -85,14 +182,15 @@ scenes:
     base: &bonded_base
       seed: 1
       packing: {width: 20.0, height: 40.0, r_min: 0.2, r_max: 1.0}
-      material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.01, tan_phi: 0.6,
-                 bond_detection_factor: 1.05, bond_model: brittle_beam, rot_damping: 0.01}
+      material: &bonded_material {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.01,
+                                  tan_phi: 0.6, bond_detection_factor: 1.05,
+                                  bond_model: brittle_beam, rot_damping: 0.01}
       loading: {strain_rate: 1.0e-4, t0: 0, t1: 1000, confining_stress: 0.0, wall_mass: 10.0}
       run: {steps: 20000, dt_factor: 0.5, newton_damping: 0.2, record_every: 50,
             events_every: 50, snapshot_every: 0, vtk_every: 0, checkpoint_every: 0,
             keep_checkpoints: 1, progress_seconds: 30, max_steps: 2000000, max_wall_s: 86400}
       guards: {max_speed: 1.0}
-    presets:
+    presets: &tension_presets
       smoke:
         packing: {width: 10.0, height: 20.0}
         run: {record_every: 25, events_every: 25, progress_seconds: 5}
@@ -127,14 +225,14 @@ scenes:
       w40_seed3: {seed: 3, packing: {width: 40.0, height: 80.0}}
   bonded_calibration_biaxial:
     family: bonded_biaxial
-    base:
+    base: &biaxial_base
       <<: *bonded_base
       # confined samples need ~10 % strain to reach their peak: 2e-4 (smooth curves at this rate)
       loading: {strain_rate: 2.0e-4, t0: 1000, t1: 2000, confining_stress: 0.0, wall_mass: 10.0}
       run: {steps: 80000, dt_factor: 0.5, newton_damping: 0.2, record_every: 50,
             events_every: 50, snapshot_every: 0, vtk_every: 0, checkpoint_every: 0,
             keep_checkpoints: 1, progress_seconds: 30, max_steps: 2000000, max_wall_s: 86400}
-    presets:
+    presets: &biaxial_presets
       smoke:
         packing: {width: 10.0, height: 20.0}
         run: {steps: 60000, record_every: 25, events_every: 25, progress_seconds: 5}
@@ -209,6 +307,42 @@ scenes:
       w40_seed3_s0: {seed: 3, packing: {width: 40.0, height: 80.0}, loading: {confining_stress: 0.0}}
       w40_seed3_s0.01: {seed: 3, packing: {width: 40.0, height: 80.0}, loading: {confining_stress: 0.01}}
       w40_seed3_s0.02: {seed: 3, packing: {width: 40.0, height: 80.0}, loading: {confining_stress: 0.02}}
+
+  # Experiment (issue 4, docs/calibration.md): bending/twisting moments only on intact bonds
+  # (YADE always_use_moment_law False: broken bonds and new contacts are Cundall-Strack friction
+  # only, like ESyS's RotFriction), against all contacts (the default above). Same packings,
+  # confinements and seeds as the calibration at the preset's size; its own target
+  # results/calibration/bonded_rolling_experiment.csv, not part of 'all'.
+  bonded_rolling_tension:
+    family: bonded_tension
+    base:
+      <<: *bonded_base
+      material: {<<: *bonded_material, rolling_resistance: bonds_only}
+    presets: *tension_presets
+    preset_variants:
+      smoke: [seed1]
+    variants:
+      seed1: {seed: 1}
+      seed2: {seed: 2}
+      seed3: {seed: 3}
+  bonded_rolling_biaxial:
+    family: bonded_biaxial
+    base:
+      <<: *biaxial_base
+      material: {<<: *bonded_material, rolling_resistance: bonds_only}
+    presets: *biaxial_presets
+    preset_variants:
+      smoke: [seed1_s0, seed1_s0.01, seed1_s0.02]
+    variants:
+      seed1_s0: {seed: 1, loading: {confining_stress: 0.0}}
+      seed1_s0.01: {seed: 1, loading: {confining_stress: 0.01}}
+      seed1_s0.02: {seed: 1, loading: {confining_stress: 0.02}}
+      seed2_s0: {seed: 2, loading: {confining_stress: 0.0}}
+      seed2_s0.01: {seed: 2, loading: {confining_stress: 0.01}}
+      seed2_s0.02: {seed: 2, loading: {confining_stress: 0.02}}
+      seed3_s0: {seed: 3, loading: {confining_stress: 0.0}}
+      seed3_s0.01: {seed: 3, loading: {confining_stress: 0.01}}
+      seed3_s0.02: {seed: 3, loading: {confining_stress: 0.02}}
 
   # Issue 5 / thesis 6.3 (Figs 6-4 .. 6-7): pure shear of a viscous SPH block driven by DEM
   # boundary layers (SPH-type coupling). Top/bottom walls displacement-controlled (ramp), side
@@ -425,3 +559,228 @@ scenes:
       open: {geometry: {ends: open}}
       round_welded: {geometry: {ends: round_welded}}
       square_welded: {geometry: {ends: square_welded}}
+
+  ch7_fidelity:
+    # Issue 6 item 5 ("what quick loses"): the thesis's pinch-and-swell (c = 0.1, f = 0.015) and
+    # torn (c = 0.15, f = 0.01) cases of ch7_structure at the quick size, loaded 4x slower
+    # (strain_rate 6.25e-5 instead of 2.5e-4, closer to the thesis's 4e-5; same mass scaling,
+    # so 4x the steps). Compared with the ch7_structure quick runs in ch7_fidelity.csv; its own
+    # target (ch7_fidelity), not part of the quick chapter budget (paper: one case, kept only
+    # because the schema wants a non-empty list; paper is its own reference).
+    family: boudinage_pure_shear
+    base: *ch7_base
+    presets:
+      <<: *ch7_presets
+      smoke:
+        packing: {width: 40.0, height: 14.0}
+        geometry: {thickness: 3.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 2.5e-4, t0: 100, t1: 200, final_strain: 0.05}
+        run: {record_every: 200, events_every: 200, snapshot_every: 1400, checkpoint_every: 0,
+              progress_seconds: 5}
+      quick:
+        packing: {width: 80.0, height: 24.0}
+        geometry: {thickness: 4.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 6.25e-5, t0: 500, t1: 1000, final_strain: 0.25}
+        run: {record_every: 400, events_every: 400, snapshot_every: 6880, checkpoint_every: 0,
+              progress_seconds: 60}
+    preset_variants:
+      smoke: [c0.15_f0.01]
+      paper: [c0.15_f0.01]
+    variants:
+      c0.1_f0.015: {material: {cohesion: 0.1}, loading: {confining_stress: 0.015}}
+      c0.15_f0.01: {material: {cohesion: 0.15}, loading: {confining_stress: 0.01}}
+
+  ch7_elastic:
+    # Figs 7-17, 7-19: elastic (bonded) matrix, thesis appendix "ELASTIC SETUP": every disc
+    # bonded, matrix bonds (and matrix-layer bonds) E1 = 1, C1 = matrix_cohesion; layer bonds
+    # E2 = 1 (no E contrast: the Fig 7-17 case), C2 = 0.05 or 0.15 (Fig 7-19: first fracture at
+    # 3.1 % and 7.7 %); translational and rotational damping 0.01; soft-bonded side walls;
+    # round welded ends; dt 0.01 at density 1 (thesis). Not in the text (Table 7-2 lost),
+    # assumed: matrix cohesion 0.2 (stronger than both layers, so the layer fractures first),
+    # dip 30 (so that "normal to the layer" and "parallel to sigma_1" differ by 30 deg; at dip
+    # 10 they cannot be told apart within the claims' 15 deg), confining f = 0.01, the model
+    # ~70k discs (470 x 150). quick: 80 x 24, layer 4 thick and 36 long.
+    family: boudinage_pure_shear
+    base:
+      <<: *ch7_base
+      packing: {width: 470.0, height: 150.0, r_min: 0.2, r_max: 1.0}
+      geometry: {dip: 30.0, thickness: 20.0, ends: round_welded, length: 200.0}
+      material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.05, tan_phi: 0.6,
+                 bond_detection_factor: 1.05, bond_model: brittle_beam, stiffness: 1.0,
+                 viscosity: 0.1, cutoff: 1.0, rot_damping: 0.01, layer_double: true,
+                 matrix: elastic, matrix_cohesion: 0.2, matrix_young: 1.0, damping: 0.01}
+    presets:
+      <<: *ch7_presets
+      smoke:
+        packing: {width: 40.0, height: 14.0}
+        geometry: {thickness: 3.0, length: 16.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 1.0e-3, t0: 100, t1: 200, final_strain: 0.05}
+        run: {record_every: 50, events_every: 50, snapshot_every: 350, checkpoint_every: 0,
+              progress_seconds: 5}
+      quick:
+        packing: {width: 80.0, height: 24.0}
+        geometry: {thickness: 4.0, length: 36.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 2.5e-4, t0: 500, t1: 1000, final_strain: 0.25}
+        run: {record_every: 100, events_every: 100, snapshot_every: 1720, checkpoint_every: 0,
+              progress_seconds: 30}
+    preset_variants:
+      smoke: [c0.05.s1]
+    variants:
+      c0.05.s1: {seed: 1, material: {cohesion: 0.05}}
+      c0.15.s1: {seed: 1, material: {cohesion: 0.15}}
+      c0.05.s2: {seed: 2, material: {cohesion: 0.05}}
+      c0.15.s2: {seed: 2, material: {cohesion: 0.15}}
+      c0.05.s3: {seed: 3, material: {cohesion: 0.05}}
+      c0.15.s3: {seed: 3, material: {cohesion: 0.15}}
+
+  ch7_matrix:
+    # Fig 7-16 vs 7-17: the ductile-matrix counterpart of ch7_elastic (same geometry: dip 30,
+    # round welded ends), c = 0.01 (c >= 0.05 does not fracture in the ductile matrix at quick),
+    # 3 seeds. Compared with ch7_elastic in the fracture-orientation claims.
+    family: boudinage_pure_shear
+    base:
+      <<: *ch7_base
+      packing: {width: 470.0, height: 150.0, r_min: 0.2, r_max: 1.0}
+      geometry: {dip: 30.0, thickness: 20.0, ends: round_welded, length: 200.0}
+      material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.01, tan_phi: 0.6,
+                 bond_detection_factor: 1.05, bond_model: brittle_beam, stiffness: 1.0,
+                 viscosity: 0.1, cutoff: 1.0, rot_damping: 0.01, layer_double: true}
+    presets:
+      <<: *ch7_presets
+      smoke:
+        packing: {width: 40.0, height: 14.0}
+        geometry: {thickness: 3.0, length: 16.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 1.0e-3, t0: 100, t1: 200, final_strain: 0.05}
+        run: {record_every: 50, events_every: 50, snapshot_every: 350, checkpoint_every: 0,
+              progress_seconds: 5}
+      quick:
+        packing: {width: 80.0, height: 24.0}
+        geometry: {thickness: 4.0, length: 36.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 2.5e-4, t0: 500, t1: 1000, final_strain: 0.25}
+        run: {record_every: 100, events_every: 100, snapshot_every: 1720, checkpoint_every: 0,
+              progress_seconds: 30}
+    preset_variants:
+      smoke: [ductile_d30.s1]
+    variants:
+      ductile_d30.s1: {seed: 1}
+      ductile_d30.s2: {seed: 2}
+      ductile_d30.s3: {seed: 3}
+
+  ch7_double:
+    # Figs 7-14, 7-15: double matrix (thesis appendix "DOUBLE MATRIX SETUP", 800 x 255): a round
+    # welded layer (c = 0.01) inside an open band of elastic bonded matrix (c = 0.1, bonded to
+    # the side walls) inside the quasi-viscous matrix. The band's thickness is not in the text:
+    # 3 x the layer's assumed. One case (Fig 7-15); the thesis found no clear trend with c.
+    family: boudinage_pure_shear
+    base:
+      <<: *ch7_base
+      packing: {width: 800.0, height: 255.0, r_min: 0.2, r_max: 1.0}
+      geometry: {dip: 10.0, thickness: 20.0, ends: round_welded, length: 640.0,
+                 band_thickness: 60.0}
+      material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.01, tan_phi: 0.6,
+                 bond_detection_factor: 1.05, bond_model: brittle_beam, stiffness: 1.0,
+                 viscosity: 0.1, cutoff: 1.0, rot_damping: 0.01, layer_double: true,
+                 matrix: double, matrix_cohesion: 0.1}
+    presets:
+      <<: *ch7_presets
+      smoke:
+        packing: {width: 40.0, height: 14.0}
+        geometry: {thickness: 2.0, length: 32.0, band_thickness: 6.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 1.0e-3, t0: 100, t1: 200, final_strain: 0.05}
+        run: {record_every: 50, events_every: 50, snapshot_every: 350, checkpoint_every: 0,
+              progress_seconds: 5}
+      quick:
+        packing: {width: 80.0, height: 24.0}
+        geometry: {thickness: 4.0, length: 64.0, band_thickness: 12.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 2.5e-4, t0: 500, t1: 1000, final_strain: 0.25}
+        run: {record_every: 100, events_every: 100, snapshot_every: 1720, checkpoint_every: 0,
+              progress_seconds: 30}
+    variants:
+      cm0.1_cl0.01: {}
+
+  ch7_confining:
+    # Figs 7-12, 7-13: confining-force series in the larger model (layer 80 wide, 1500 x 430,
+    # as ch7_cohesion), dip 10, c = 0.01 (the series' cohesion is not in the text; c >= 0.075
+    # does not fracture at quick), f = 0.01, 0.03, 0.06, 3 seeds. Text read as: low f tensile
+    # fractures and torn boudins, f = 0.03 hybrid fractures and domino boudins, high f shear
+    # fractures and asymmetric (slipped) boudins.
+    family: boudinage_pure_shear
+    base:
+      <<: *ch7_base
+      packing: {width: 1500.0, height: 430.0, r_min: 0.2, r_max: 1.0}
+      geometry: {dip: 10.0, thickness: 80.0, ends: open}
+      material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.01, tan_phi: 0.6,
+                 bond_detection_factor: 1.05, bond_model: brittle_beam, stiffness: 1.0,
+                 viscosity: 0.1, cutoff: 1.0, rot_damping: 0.01, layer_double: true}
+    presets:
+      <<: *ch7_presets
+      smoke:
+        packing: {width: 40.0, height: 14.0}
+        geometry: {thickness: 4.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 1.0e-3, t0: 100, t1: 200, final_strain: 0.05}
+        run: {record_every: 50, events_every: 50, snapshot_every: 350, checkpoint_every: 0,
+              progress_seconds: 5}
+      quick:
+        packing: {width: 80.0, height: 24.0}
+        geometry: {thickness: 6.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 2.5e-4, t0: 500, t1: 1000, final_strain: 0.25}
+        run: {record_every: 100, events_every: 100, snapshot_every: 1720, checkpoint_every: 0,
+              progress_seconds: 30}
+    preset_variants:
+      smoke: [f0.06.s1]
+    variants:
+      f0.01.s1: {seed: 1, loading: {confining_stress: 0.01}}
+      f0.03.s1: {seed: 1, loading: {confining_stress: 0.03}}
+      f0.06.s1: {seed: 1, loading: {confining_stress: 0.06}}
+      f0.01.s2: {seed: 2, loading: {confining_stress: 0.01}}
+      f0.03.s2: {seed: 2, loading: {confining_stress: 0.03}}
+      f0.06.s2: {seed: 2, loading: {confining_stress: 0.06}}
+      f0.01.s3: {seed: 3, loading: {confining_stress: 0.01}}
+      f0.03.s3: {seed: 3, loading: {confining_stress: 0.03}}
+      f0.06.s3: {seed: 3, loading: {confining_stress: 0.06}}
+
+  ch7_large:
+    # Fig 7-9: the large model (1500 x 430, layer 80 wide as ch7_cohesion), dip 10, c = 0.075,
+    # f = 0.03: asymmetric boudins from shear fractures that do not separate. 3 seeds.
+    family: boudinage_pure_shear
+    base:
+      <<: *ch7_base
+      packing: {width: 1500.0, height: 430.0, r_min: 0.2, r_max: 1.0}
+      geometry: {dip: 10.0, thickness: 80.0, ends: open}
+      material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.075, tan_phi: 0.6,
+                 bond_detection_factor: 1.05, bond_model: brittle_beam, stiffness: 1.0,
+                 viscosity: 0.1, cutoff: 1.0, rot_damping: 0.01, layer_double: true}
+      loading: {strain_rate: 4.0e-5, t0: 5000, t1: 10000, confining_stress: 0.03,
+                wall_mass: 10.0, final_strain: 0.5}
+    presets:
+      <<: *ch7_presets
+      smoke:
+        packing: {width: 40.0, height: 14.0}
+        geometry: {thickness: 4.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 1.0e-3, t0: 100, t1: 200, final_strain: 0.05}
+        run: {record_every: 50, events_every: 50, snapshot_every: 350, checkpoint_every: 0,
+              progress_seconds: 5}
+      quick:
+        packing: {width: 80.0, height: 24.0}
+        geometry: {thickness: 6.0}
+        material: {density: 16.0}
+        loading: {strain_rate: 2.5e-4, t0: 500, t1: 1000, final_strain: 0.25}
+        run: {record_every: 100, events_every: 100, snapshot_every: 1720, checkpoint_every: 0,
+              progress_seconds: 30}
+    preset_variants:
+      smoke: [c0.075_f0.03.s1]
+    variants:
+      c0.075_f0.03.s1: {seed: 1}
+      c0.075_f0.03.s2: {seed: 2}
+      c0.075_f0.03.s3: {seed: 3}

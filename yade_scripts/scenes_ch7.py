@@ -31,6 +31,28 @@ Registered into ``scenes.FAMILIES``.
   stated: the thesis's ductile setup has soft-bonded side walls in the script but "free elastic
   walls" in the text; we use free frictionless walls.
 
+Matrix types (``material.matrix``, default ``ductile`` = the above):
+
+* ``elastic`` (thesis "elastic matrix", Fig 7-3, appendix "ELASTIC SETUP"): every disc bonded.
+  Matrix discs (tag 2) are a second bonded ``CohFrictMat`` with ``material.matrix_young`` (E1,
+  default ``young``) and ``material.matrix_cohesion`` (C1); every bond, matrix-matrix *and*
+  matrix-layer, gets the matrix's BrittleBeam constants (thesis: interface bonds = matrix
+  bonds), then layer-layer bonds the layer's (E2 = ``young``, C2 = ``cohesion``;
+  :class:`yade_scripts.scenes_ch7_matrix.LayerBonds`). No quasi-viscous hook. Translational and
+  rotational viscous damping ``material.damping`` / ``rot_damping`` (thesis 0.01 each,
+  :class:`~yade_scripts.scenes_ch7_matrix.LinearDamping`). Side walls soft-bonded (thesis
+  ``NRotSoftBondedWallPrms``): the matrix discs within r_max of a side edge move with their
+  wall along x and slide freely along it (:class:`yade_scripts.controllers.BoundRow` ``soft``);
+  their contact-force sums are recorded as ``left_row_fx`` / ``right_row_fx``. The thesis uses
+  round welded layer ends here (config). dt 0.01 at density 1 (thesis 0.01).
+* ``double`` (thesis "double matrix", Fig 7-4): the layer inside an open band of elastic bonded
+  matrix (tag 2, ``geometry.band_thickness``, same dip, bonded to the side walls as above)
+  inside the quasi-viscous matrix (tag 0). The viscous hook acts on every pair (thesis:
+  ``elastic1``/``dashpot1`` with tag mask 0); band and layer discs are flagged for the doubled
+  forces (thesis ``elastic2``/``dashpot2`` double pairs involving the band; ours, as above,
+  only pairs whose both discs are flagged). YADE computes bonds/contacts among layer and band
+  discs (band-layer bonds with the band's constants) and disc-wall contacts.
+
 Time step: ``run.dt_factor x r_min sqrt(density / young)`` (``workflow.specs.scene_dt``), known
 before the run so ``loading.final_strain`` gives the step count (thesis nt formula); the runner
 refuses a dt above the critical estimate (bond rotation of the smallest discs is the limit:
@@ -47,6 +69,7 @@ from workflow.specs import scene_dt
 from yade_scripts import controllers as ctl
 from yade_scripts import materials as mat
 from yade_scripts import regions
+from yade_scripts import scenes_ch7_matrix as mx
 
 # group masks: walls see everyone; layer and matrix never meet in YADE (the hook does those
 # pairs); matrix-matrix pairs are skipped by the collider's avoidSelfInteractionMask
@@ -66,6 +89,39 @@ def layer_mask(spec, pos) -> np.ndarray:
     w, h = spec["packing"]["width"], spec["packing"]["height"]
     return regions.oblique_layer(pos, (0.5 * w, 0.5 * h), layer_angle(spec), g["thickness"],
                                  g.get("length", np.inf), g.get("ends", "open"))
+
+
+MATRIX_TYPES = ("ductile", "elastic", "double")
+DUCTILE_TAG, LAYER_TAG, ELASTIC_TAG = 0, 1, 2
+
+
+def matrix_type(spec) -> str:
+    kind = spec["material"].get("matrix", "ductile")
+    if kind not in MATRIX_TYPES:
+        raise ValueError(f"material.matrix must be one of {MATRIX_TYPES}, got {kind!r}")
+    if kind == "double" and "band_thickness" not in spec["geometry"]:
+        raise ValueError("material.matrix = double needs geometry.band_thickness (> thickness)")
+    if kind == "double" and spec["geometry"]["band_thickness"] <= spec["geometry"]["thickness"]:
+        raise ValueError(f"geometry.band_thickness = {spec['geometry']['band_thickness']} must "
+                         f"exceed geometry.thickness = {spec['geometry']['thickness']}")
+    if kind != "ductile" and "matrix_cohesion" not in spec["material"]:
+        raise ValueError(f"material.matrix = {kind} needs material.matrix_cohesion (>= 0)")
+    return kind
+
+
+def disc_tags(spec, pos) -> np.ndarray:
+    """0 quasi-viscous matrix, 1 layer, 2 elastic (bonded) matrix, per :func:`matrix_type`."""
+    kind = matrix_type(spec)
+    lay = layer_mask(spec, pos)
+    if kind == "elastic":
+        el = ~lay
+    elif kind == "double":
+        w, h = spec["packing"]["width"], spec["packing"]["height"]
+        el = regions.oblique_layer(pos, (0.5 * w, 0.5 * h), layer_angle(spec),
+                                   spec["geometry"]["band_thickness"]) & ~lay
+    else:
+        el = np.zeros(len(lay), bool)
+    return np.where(lay, LAYER_TAG, np.where(el, ELASTIC_TAG, DUCTILE_TAG))
 
 
 def _engines():
@@ -122,19 +178,31 @@ def build_boudinage_pure_shear(spec, O, packing) -> dict:
     m, ld = spec["material"], spec["loading"]
     w, h = spec["packing"]["width"], spec["packing"]["height"]
     pos, rad = packing["pos"], packing["radius"]
-    is_layer = layer_mask(spec, pos)
+    kind = matrix_type(spec)
+    tags = disc_tags(spec, pos)
     bmat = mat.bonded_material(O, m["young"], m["poisson"], m["density"], m["cohesion"],
                                m["tan_phi"], label="layer")
-    mmat = mat.matrix_material(O, m["young"])
+    e_young = float(m.get("matrix_young", m["young"]))
+    by_tag = {LAYER_TAG: bmat, DUCTILE_TAG: mat.matrix_material(O, m["young"])}
+    if kind != "ductile":
+        by_tag[ELASTIC_TAG] = mat.bonded_material(O, e_young, m["poisson"], m["density"],
+                                                  m["matrix_cohesion"], m["tan_phi"],
+                                                  label="elastic_matrix")
     wmat = mat.wall_material(O, m["young"])
     pids = []
-    for (x, y), r, lay in zip(pos, rad, is_layer, strict=True):
-        b = utils.sphere((float(x), float(y), 0.0), float(r), material=bmat if lay else mmat)
+    for (x, y), r, tg in zip(pos, rad, tags, strict=True):
+        b = utils.sphere((float(x), float(y), 0.0), float(r), material=by_tag[int(tg)])
         b.state.blockedDOFs = "zXY"
         mat.set_disc_mass(b, m["density"])
-        b.groupMask = LAYER_MASK if lay else MATRIX_MASK
+        b.groupMask = MATRIX_MASK if tg == DUCTILE_TAG else LAYER_MASK
         pids.append(O.bodies.append(b))
     rmax = float(np.max(rad))
+    # soft-bonded side walls (elastic / double): elastic matrix discs within r_max of an edge
+    x = np.asarray(pos)[:, 0]
+    el = tags == ELASTIC_TAG
+    rows = ({"left_row": [pids[i] for i in np.flatnonzero(el & (x < rmax))],
+             "right_row": [pids[i] for i in np.flatnonzero(el & (x > w - rmax))]}
+            if kind != "ductile" else None)
     t = rmax
     wall_mass = ld.get("wall_mass", 10.0)
     walls = {}
@@ -153,14 +221,21 @@ def build_boudinage_pure_shear(spec, O, packing) -> dict:
     _set_detection(O, m["bond_detection_factor"])
     O.dt = scene_dt(spec)
     beam = m.get("bond_model", "brittle_beam") == "brittle_beam"
-    consts = ({"young": m["young"], "poisson": m["poisson"], "cohesion": m["cohesion"],
-               "tan_phi": m["tan_phi"]} if beam else None)
+    layer_consts = {"young": m["young"], "poisson": m["poisson"], "cohesion": m["cohesion"],
+                    "tan_phi": m["tan_phi"]}
+    # every bond first gets the elastic matrix's constants (interface = matrix bonds); the
+    # LayerBonds hook then sets the layer-layer ones (scenes_ch7_matrix)
+    consts = ((layer_consts if kind == "ductile" else
+               {**layer_consts, "young": e_young, "cohesion": m["matrix_cohesion"]})
+              if beam else None)
+    extra = {"rows": rows, "layer_constants": layer_consts if beam else None} if rows else {}
     return {
+        **extra,
         "walls": {"left": [walls["left"], 0, t], "right": [walls["right"], 0, -t],
                   "bottom": [walls["bottom"], 1, t, 1], "top": [walls["top"], 1, -t, 1]},
         "wall_half": t,
         "particle_ids": pids,
-        "tags": [int(v) for v in is_layer],
+        "tags": [int(v) for v in tags],
         "layer_angle_deg": layer_angle(spec),
         "width0": w,
         "height0": h,
@@ -170,19 +245,43 @@ def build_boudinage_pure_shear(spec, O, packing) -> dict:
 
 
 def attach_boudinage_pure_shear(spec, info) -> list:
-    return ctl.pure_shear(info, spec["loading"])
+    ctrls = ctl.pure_shear(info, spec["loading"])
+    rows = info.get("rows")
+    if rows:  # after the side walls' own controllers (they set the walls' velocities)
+        from yade import O
+
+        wl = info["walls"]
+        for name, wall in (("left_row", "left"), ("right_row", "right")):
+            row = ctl.BoundRow(name, wl[wall][0], rows[name], 0, "soft")
+            row.setup(O)
+            ctrls.append(row)
+    return ctrls
 
 
 def hooks_boudinage_pure_shear(spec, info, O) -> list:
     m = spec["material"]
+    kind = matrix_type(spec)
     ids = info["particle_ids"]
     tags = np.asarray(info["tags"])
-    double = (tags == 1) if m.get("layer_double", True) else np.zeros(len(ids), bool)
-    hooks = [mat.ViscousMatrixHook(O, ids, m["stiffness"], m["viscosity"], m.get("cutoff", 1.0),
-                                   double=double, dash_half=m.get("dash_half", False))]
+    hooks = []
+    if kind != "elastic":  # the quasi-viscous matrix acts on every pair (see module doc)
+        double = ((tags != DUCTILE_TAG) if m.get("layer_double", True)
+                  else np.zeros(len(ids), bool))
+        if kind == "ductile":
+            double &= tags == LAYER_TAG
+        hooks.append(mat.ViscousMatrixHook(O, ids, m["stiffness"], m["viscosity"],
+                                           m.get("cutoff", 1.0), double=double,
+                                           dash_half=m.get("dash_half", False)))
+    if kind != "ductile" and info.get("layer_constants"):
+        hooks.append(mx.LayerBonds([i for i, t in zip(ids, tags, strict=True)
+                                    if t == LAYER_TAG], info["layer_constants"]))
     g = m.get("rot_damping", 0.0)
     if g > 0:
         hooks.append(mat.RotationalDamping(O, ids, g))
+    gl = m.get("damping", 0.0)
+    if kind == "elastic" and gl > 0:
+        bound = {int(i) for r in (info.get("rows") or {}).values() for i in r}
+        hooks.append(mx.LinearDamping(O, [i for i in ids if int(i) not in bound], gl))
     return hooks
 
 

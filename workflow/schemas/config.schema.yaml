@@ -96,6 +96,8 @@ $defs:
           viscosity_model: {enum: [morris, full, strain_rate]}
           dt_factor: {type: number, exclusiveMinimum: 0, maximum: 1}
           band_every: {type: integer, minimum: 1}
+          coupling_interval: {type: integer, minimum: 1,
+                              description: "k fluid sub-steps per YADE step (multi-rate)"}
           boundary_velocity: {enum: [noslip, wall], description: "viscous velocity of DEM rows"}
           av_alpha: {$ref: "#/$defs/nonneg", description: "Monaghan artificial viscosity alpha"}
           xsph_eps: {type: number, minimum: 0, maximum: 1}
@@ -108,6 +110,8 @@ $defs:
           thickness: {$ref: "#/$defs/positive"}
           length: {$ref: "#/$defs/positive"}
           ends: {enum: [open, round_welded, square_welded]}
+          band_thickness: {$ref: "#/$defs/positive",
+                           description: "ch. 7 double matrix: elastic band around the layer"}
       material:
         type: object
         additionalProperties: false
@@ -124,10 +128,20 @@ $defs:
           rot_damping: {$ref: "#/$defs/nonneg", description: "rotational damping gamma (1/time)"}
           bond_model: {enum: [yade_scaled, brittle_beam], description: "bond constants"}
           bond_detection_factor: {type: number, minimum: 1.0, maximum: 1.5}
+          rolling_resistance: {enum: [all_contacts, bonds_only],
+                               description: "bonded: contacts with bending/twist moments"}
           wall_young_factor: {type: number, minimum: 1.0e-3, maximum: 1.0e6,
                               description: "wall Young's modulus / material young (bonded)"}
           layer_double: {type: boolean,
                          description: "ch. 7: layer-layer pairs get twice the matrix forces"}
+          matrix: {enum: [ductile, elastic, double],
+                   description: "ch. 7 matrix: quasi-viscous, bonded elastic, or both"}
+          matrix_cohesion: {$ref: "#/$defs/nonneg",
+                            description: "ch. 7 elastic matrix (and interface) bond cohesion"}
+          matrix_young: {$ref: "#/$defs/positive",
+                         description: "ch. 7 elastic matrix Young's modulus (default young)"}
+          damping: {$ref: "#/$defs/nonneg",
+                    description: "ch. 7 elastic: translational viscous damping (1/time)"}
       loading:
         type: object
         additionalProperties: false

@@ -1,0 +1,76 @@
+"""Chapter 7 matrix types other than the quasi-viscous one (thesis appendix, "ELASTIC SETUP" and
+"DOUBLE MATRIX SETUP"): per-step hooks the ``boudinage_pure_shear`` family adds when
+``material.matrix`` is ``elastic`` or ``double`` (model units).
+
+* :class:`LayerBonds` - one-shot, right after the bonding step: the runner has given *every*
+  bond the elastic matrix's BrittleBeam constants (``bond_constants``: the thesis's ``bonded1``,
+  matrix-matrix and matrix-layer bonds, "the bonds between the matrix and the layer have the
+  same properties as the bonds between the matrix particles"); this hook gives the layer-layer
+  bonds the layer's constants (``bonded2``: E2, C2) through the same
+  :func:`yade_scripts.materials.set_brittle_beam_bonds` applied to those interactions only, and
+  re-checks the time step (a stiffer layer lowers the critical step).
+* :class:`LinearDamping` - the elastic setup's translational ``DampingPrms("Damping", 0.01)``:
+  force -gamma m v, integrated exactly over ``every`` steps (velocities scaled by
+  exp(-gamma dt every)), as :class:`yade_scripts.materials.RotationalDamping` does for spins.
+  Discs whose velocity a boundary row prescribes are left out.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from types import SimpleNamespace
+
+from yade_scripts import materials as mat
+
+
+class LayerBonds:
+    """Give the bonds between two discs of ``layer_ids`` the layer's BrittleBeam constants
+    (``young, poisson, cohesion, tan_phi``) once, at the first hook call after step 0."""
+
+    def __init__(self, layer_ids, constants: dict):
+        self.layer = {int(i) for i in layer_ids}
+        self.constants = dict(constants)
+        self.done = False
+        self.n_set = 0
+        self.seconds = 0.0
+
+    def rebind(self, O) -> None:
+        self.done = True  # a resumed run has its bonds set already (saved in the checkpoint)
+
+    def apply(self, O, step: int) -> None:
+        if self.done or step < 1:
+            return
+        t = time.perf_counter()
+        lay = self.layer
+        sub = [i for i in O.interactions if i.id1 in lay and i.id2 in lay]
+        self.n_set = mat.set_brittle_beam_bonds(SimpleNamespace(interactions=sub),
+                                                **self.constants)
+        self.done = True
+        mat.check_time_step(O)  # ValueError (clear message) if the layer's bonds are too stiff
+        self.seconds += time.perf_counter() - t
+
+
+class LinearDamping:
+    """Translational viscous damping: velocities of ``ids`` scaled by exp(-gamma dt every) every
+    ``every`` steps (default: the interval that removes at most ``max_decay`` = 1 %)."""
+
+    def __init__(self, O, ids, gamma: float, every: int | None = None, max_decay: float = 0.01):
+        self.bulk = mat._BulkState(O, ids)
+        self.gamma = float(gamma)
+        if every is None:
+            every = max(1, int(max_decay / max(self.gamma * O.dt, 1e-300))) if O.dt > 0 else 1
+        self.every = int(every)
+        self.seconds = 0.0
+
+    def rebind(self, O) -> None:
+        self.bulk.rebind(O)
+
+    def apply(self, O, step: int) -> None:
+        if self.gamma <= 0 or step % self.every or not self.bulk.m:
+            return
+        t = time.perf_counter()
+        st = self.bulk.read()
+        st[:, 3:5] *= math.exp(-self.gamma * O.dt * self.every)
+        self.bulk.write(st)
+        self.seconds += time.perf_counter() - t
