@@ -197,6 +197,50 @@ def case_bond_watch():
     return out
 
 
+def case_guards():
+    """run_scene.guards_clear (two C++ reductions) against the exact per-particle check: it
+    may only say 'clear' when no guard can fire, and every failure is still named."""
+    import tempfile
+    from pathlib import Path as _P
+
+    from yade_scripts.recorder import Recorder
+    from yade_scripts.run_scene import Diverged, check_guards, guards_clear
+
+    O.reset()
+    m = mat.bonded_material(O, 1.0, 0.3, 1.0, 0.01, 0.6)
+    ids = [_disc(2.0 * k, 0.0, 0.2 + 0.2 * k, m) for k in range(5)]
+    O.engines = mat.bonded_engines(1.0, 0.0)
+    O.dt = 1e-3
+    rec = Recorder(O, _P(tempfile.mkdtemp()), {}, ids, np.zeros(5))
+    info = {"domain": (-1.0, 10.0, -1.0, 1.0)}
+    guards = {"max_speed": 1.0}
+
+    def verdict():
+        try:
+            check_guards(rec, info, guards, 7)
+            return guards_clear(rec, info, guards), "ok"
+        except Diverged as exc:
+            return guards_clear(rec, info, guards), str(exc)
+
+    out = {"quiet": verdict()}
+    O.bodies[ids[0]].state.vel = (0.99, 0, 0)  # the lightest disc just below the limit
+    out["below"] = verdict()
+    O.bodies[ids[0]].state.vel = (1.01, 0, 0)
+    out["fast_light"] = verdict()
+    O.bodies[ids[0]].state.vel = (0, 0, 0)
+    O.bodies[ids[4]].state.vel = (0.9, 0, 0)  # heavy and slow: energy above the bound
+    out["heavy_slow"] = verdict()
+    O.bodies[ids[4]].state.vel = (0, 0, 0)
+    O.bodies[ids[2]].state.pos = (4.0, 1.5, 0)
+    out["outside"] = verdict()
+    O.bodies[ids[2]].state.pos = (4.0, 0.0, 0)
+    O.bodies[ids[3]].state.vel = (float("nan"), 0, 0)
+    out["nan"] = verdict()
+    out["ids"] = ids
+    return out
+
+
+
 def case_walls():
     """DisplacementWall ramp, ForceWall acceleration and force * length, BoundRow bonded and
     soft, RotatingWall angle."""

@@ -153,3 +153,19 @@ def test_no_listening_socket_while_running(small_packing, tmp_path):
     finally:
         proc.kill()
         proc.wait()
+
+
+def test_cheap_guard_test_never_hides_a_failure():
+    from test_dem_materials import run_case
+
+    r = run_case("guards")
+    ids = r["ids"]
+    # (cheap test says clear, exact check's verdict)
+    assert r["quiet"] == [True, "ok"]
+    assert r["below"] == [True, "ok"]  # 0.99 of max_speed on the lightest disc: bound holds
+    assert r["fast_light"][0] is False and f"particle id {ids[0]} speed" in r["fast_light"][1]
+    # energy above the bound but every disc below max_speed: not clear, yet no failure
+    assert r["heavy_slow"] == [False, "ok"]
+    assert r["outside"][0] is False and f"particle id {ids[2]} left the domain" in r["outside"][1]
+    assert r["nan"][0] is False and f"non-finite state at step 7, particle id {ids[3]}" \
+        in r["nan"][1]

@@ -16,6 +16,8 @@ machine cannot fake, since both are timed in the same loop), full_scans, note. V
   hooks (rotational damping at its default interval), ``O.step()``, ``Recorder.watch`` after
   every step (bond-break events recorded every step: C++ trigger, full scan when it fires and
   every 50 steps), time series + guards every 50 steps;
+- ``step_loop``: a Python loop of ``O.step()`` with nothing else (the cost of driving YADE
+  from Python at all, before any of our work);
 - ``runner_scan_every_step``: as runner with a full (vectorised) bond scan after every step;
 - ``legacy``: the previous runner (commit 47d21b5): rotational damping every 10 steps, Python
   loop over the bonds every 50 steps;
@@ -151,7 +153,15 @@ def main(argv=None) -> int:
             time.sleep(0.001)
         in_step[0] += clock() - t
 
-    run = {"bare": bare, "runner": ours,
+    def step_loop(steps):
+        for c in ctrls:
+            c.apply(O, O.iter)
+        for _ in range(steps):
+            t = clock()
+            O.step()
+            in_step[0] += clock() - t
+
+    run = {"bare": bare, "runner": ours, "step_loop": step_loop,
            "runner_scan_every_step": lambda s: ours(s, True),
            "legacy": lambda s: legacy(s, 50),
            "legacy_events_every_step": lambda s: legacy(s, 1)}
@@ -163,18 +173,20 @@ def main(argv=None) -> int:
     slow = [v for v in a.slow_variants.split(",") if v]
     for r in range(a.rounds):
         for variant in fast + (slow if r == 0 else []):
-            s0 = rec.n_scans
-            rec.rebind(O)  # re-arms the trigger; counters restart
+            # the bond references and the shear-check budget carry over between rounds, as in
+            # a run (a fresh budget per round made every round start with a burst of checks);
+            # only the triggers' reference values are refreshed after the other variants' steps
+            rec.rearm()
+            s0, t0, h0 = rec.n_scans, rec.n_trig_tensile, rec.n_trig_shear
             in_step[0] = 0.0
             t, c = time.perf_counter(), time.process_time()
             run[variant](a.steps)
             times.setdefault(variant, []).append((time.perf_counter() - t, time.process_time() - c,
                                                   in_step[0]))
-            scans.setdefault(variant, []).append(rec.n_scans)
-            del s0
+            scans.setdefault(variant, []).append(rec.n_scans - s0)
             print(f"[bench] round {r} {variant}: wall {times[variant][-1][0]:.3f} s, cpu "
-                  f"{times[variant][-1][1]:.3f} s, scans {rec.n_scans} (triggered: tensile "
-                  f"{rec.n_trig_tensile}, shear {rec.n_trig_shear}), "
+                  f"{times[variant][-1][1]:.3f} s, scans {rec.n_scans - s0} (triggered: tensile "
+                  f"{rec.n_trig_tensile - t0}, shear {rec.n_trig_shear - h0}), "
                   f"bonds broken so far {int((~rec.active).sum())}", flush=True)
     rec.close()
     rows = []

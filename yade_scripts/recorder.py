@@ -146,10 +146,17 @@ class Recorder:
                         f.traceEnergy = True  # accumulate plasticDissipation (forces unchanged)
                         self._law = f
         self._wall_ids = [int(w[0]) for w in self.walls.values()]
+        self.rearm()
+        # the shear-check budget restarts at every rebind (a checkpoint reload), exactly as in
+        # a run resumed from that checkpoint: resumed and uninterrupted runs then defer the
+        # same checks and write the same events. The counters (meta.json) keep counting.
+        self._pending, self._tokens = False, self.SHEAR_BURST
+
+    def rearm(self) -> None:
+        """Take the current interaction count and plastic dissipation as the triggers'
+        reference (after steps run without :meth:`watch`, e.g. a benchmark's bare rounds)."""
         self._last_real = self._count_real()
         self._last_dissip = self._law.plasticDissipation() if self._law is not None else 0.0
-        self.n_scans = self.n_triggered = self.n_trig_tensile = self.n_trig_shear = 0
-        self.n_deferred, self._pending, self._tokens = 0, False, self.SHEAR_BURST
 
     def _count_real(self) -> int:
         """Real interactions not involving a wall (wall contacts open and close all the time

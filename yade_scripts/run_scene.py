@@ -80,8 +80,32 @@ class Progress:
               f"{rate:.0f} steps/s ETA {eta:.0f} s", flush=True)
 
 
+def guards_clear(rec, info, guards) -> bool:
+    """Cheap sufficient test that no guard can fire, from two C++ reductions (~1.2 ms for 20k
+    discs instead of ~10 ms for the bulk state read): the total kinetic energy is finite and
+    below 1/2 m_min max_speed^2 (a particle faster than max_speed alone carries more), and the
+    sphere centres' bounding box is finite and inside the domain. Non-finite velocities make
+    the energy non-finite; positions only become non-finite through them."""
+    from yade import utils
+
+    if getattr(rec, "_guard_m_min", None) is None:
+        O = rec.O
+        rec._guard_m_min = min(O.bodies[i].state.mass for i in rec.ids)
+    e = utils.kineticEnergy()
+    if not (math.isfinite(e) and e < 0.5 * rec._guard_m_min * guards["max_speed"] ** 2):
+        return False
+    lo, hi = utils.aabbExtrema(0.0, True)
+    x0, x1, y0, y1 = info["domain"]
+    box = (lo[0], lo[1], hi[0], hi[1])
+    return all(map(math.isfinite, box)) and x0 <= lo[0] and hi[0] <= x1 and y0 <= lo[1] \
+        and hi[1] <= y1
+
+
 def check_guards(rec, info, guards, step: int) -> None:
-    """Raise Diverged naming the cause, the step and a particle id."""
+    """Raise Diverged naming the cause, the step and a particle id. The exact per-particle
+    check runs only when :func:`guards_clear` cannot rule a failure out."""
+    if guards_clear(rec, info, guards):
+        return
     st = rec.state()
     pos, vel = st[:, 0:3], st[:, 3:6]
     bad = ~np.isfinite(st).all(axis=1)
