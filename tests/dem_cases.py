@@ -241,6 +241,61 @@ def case_guards():
 
 
 
+def case_watch_vs_scan():
+    """A smoke biaxial test to past its peak with two recorders on the same scene: one as the
+    runner uses it (Recorder.watch after every step: triggers, shear-check budget, backstop
+    every 25 steps) and one scanning every bond after every step (the reference). Returns both
+    event lists (step, id1, id2) and the first recorder's deferred-check count."""
+    import tempfile
+    from pathlib import Path as _P
+
+    import yaml
+
+    from workflow import specs
+    from yade_scripts.packing import generate
+    from yade_scripts.recorder import Recorder
+    from yade_scripts.scenes import FAMILIES
+
+    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    spec = specs.resolve(cfg, "bonded_calibration_biaxial", "s0.01", "smoke")
+    # 5x the smoke rate: past the peak, with bonds breaking in tension and in shear, in 15k steps
+    spec["loading"].update({"strain_rate": 1.0e-3, "t0": 0, "t1": 500})
+    pk = generate(spec["packing"]["width"], spec["packing"]["height"], spec["packing"]["r_min"],
+                  spec["packing"]["r_max"], spec["seed"])
+    build, attach, hooks_of = FAMILIES["bonded_biaxial"][:3]
+    O.reset()
+    info = build(spec, O, pk)
+    O.step()
+    mat.finish_bonding(O, info.get("bond_constants"))
+    ctrls = attach(spec, info)
+    hooks = hooks_of(spec, info, O)
+    walls = {k: tuple(v) for k, v in info["walls"].items()}
+    recs = []
+    for _ in range(2):
+        r = Recorder(O, _P(tempfile.mkdtemp()), walls, info["particle_ids"], np.array(info["tags"]))
+        r.open(None)
+        r.init_bonds()
+        recs.append(r)
+    watch, ref = recs
+    steps = int(sys.argv[2]) if len(sys.argv) > 2 else 12000
+    for _ in range(steps):
+        for c in ctrls:
+            c.apply(O, O.iter)
+        for h in hooks:
+            h.apply(O, O.iter)
+        O.step()
+        watch.watch(O.iter, 25)
+        ref.scan_bonds(O.iter)
+    out = {"n_bonds": int(len(ref.bonds)), "deferred": watch.n_deferred,
+           "triggered": watch.n_triggered, "scans": watch.n_scans, "steps": steps}
+    for name, r in (("watch", watch), ("ref", ref)):
+        r.close()
+        rows = (r.ev_path).read_text().splitlines()[1:]
+        out[name] = [[int(v) for v in row.split(",")[:3]] for row in rows]
+    return out
+
+
+
 def case_walls():
     """DisplacementWall ramp, ForceWall acceleration and force * length, BoundRow bonded and
     soft, RotatingWall angle."""

@@ -169,3 +169,17 @@ def test_cheap_guard_test_never_hides_a_failure():
     assert r["outside"][0] is False and f"particle id {ids[2]} left the domain" in r["outside"][1]
     assert r["nan"][0] is False and f"non-finite state at step 7, particle id {ids[3]}" \
         in r["nan"][1]
+
+
+def test_watch_finds_every_break_of_a_failing_sample():
+    """Recorder.watch (triggers, shear-check budget, backstop every 25 steps) against a scan of
+    every bond after every step, on one biaxial sample taken past its peak."""
+    from test_dem_materials import run_case
+
+    r = run_case("watch_vs_scan")
+    watch = {(a, b): s for s, a, b in r["watch"]}
+    ref = {(a, b): s for s, a, b in r["ref"]}
+    assert len(ref) > 50  # the sample failed: tens of broken bonds
+    assert set(watch) == set(ref)  # no break lost, none invented
+    late = [watch[k] - ref[k] for k in ref]
+    assert min(late) >= 0 and max(late) <= 25  # never early, at most one backstop late

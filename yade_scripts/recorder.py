@@ -177,9 +177,10 @@ class Recorder:
         at once; more plastic shear dissipation in the CohesionMoment law (a bond broken in
         shear slides at once) -> the shear check, at once while it fires on at most
         ``SHEAR_SCAN_SHARE`` of the steps, else deferred (then the event's step is that of the
-        check, at most ``every`` late). Both checks every ``every`` steps in any case (backstop:
-        a tensile break in the same step as a new contact; a shear break of a bond in tension
-        dissipates nothing, its pair is erased one step later). Counters (n_triggered,
+        check, at most ``every`` late). Every ``every`` steps a backstop: the tensile check in any
+        case (a tensile break in the same step as a new contact leaves the count unchanged),
+        the shear check if a shear trigger is pending (a shear break of a bond in tension
+        dissipates nothing, but its pair is erased one step later: the count trigger). Counters (n_triggered,
         n_trig_tensile, n_trig_shear, n_deferred) go to meta.json."""
         if not len(self._idx):
             return 0
@@ -189,8 +190,10 @@ class Recorder:
         self._last_real, self._last_dissip = n_real, dissip
         self._tokens = min(self.SHEAR_BURST, self._tokens + self.SHEAR_SCAN_SHARE)
         if step % every == 0:
-            self._pending = False
-            return self.scan_bonds(step)
+            # the shear part only if a shear trigger is pending or fired now: every shear break
+            # dissipates (the trigger) or, of a bond in tension, erases the pair (the count)
+            do_shear, self._pending = shear or self._pending, False
+            return self.scan_bonds(step, tensile=True, shear=do_shear)
         self.n_trig_tensile += tens
         self.n_trig_shear += shear
         if shear or self._pending:
