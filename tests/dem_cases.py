@@ -242,10 +242,11 @@ def case_guards():
 
 
 def case_watch_vs_scan():
-    """A smoke biaxial test to past its peak with two recorders on the same scene: one as the
+    """A smoke biaxial test to past its peak with three recorders on the same scene: one as the
     runner uses it (Recorder.watch after every step: triggers, shear-check budget, backstop
-    every 25 steps) and one scanning every bond after every step (the reference). Returns both
-    event lists (step, id1, id2) and the first recorder's deferred-check count."""
+    every 25 steps), one with run.event_triggers false (a full scan every 25 steps) and one
+    scanning every bond after every step (the reference). Returns the three event lists (step,
+    id1, id2) and the first recorder's counters."""
     import tempfile
     from pathlib import Path as _P
 
@@ -271,12 +272,13 @@ def case_watch_vs_scan():
     hooks = hooks_of(spec, info, O)
     walls = {k: tuple(v) for k, v in info["walls"].items()}
     recs = []
-    for _ in range(2):
+    for _ in range(3):
         r = Recorder(O, _P(tempfile.mkdtemp()), walls, info["particle_ids"], np.array(info["tags"]))
         r.open(None)
         r.init_bonds()
         recs.append(r)
-    watch, ref = recs
+    watch, ref, interval = recs
+    interval.triggers = False  # run.event_triggers: false
     steps = int(sys.argv[2]) if len(sys.argv) > 2 else 12000
     for _ in range(steps):
         for c in ctrls:
@@ -285,15 +287,15 @@ def case_watch_vs_scan():
             h.apply(O, O.iter)
         O.step()
         watch.watch(O.iter, 25)
+        interval.watch(O.iter, 25)
         ref.scan_bonds(O.iter)
     out = {"n_bonds": int(len(ref.bonds)), "deferred": watch.n_deferred,
            "triggered": watch.n_triggered, "scans": watch.n_scans, "steps": steps}
-    for name, r in (("watch", watch), ("ref", ref)):
+    for name, r in (("watch", watch), ("ref", ref), ("interval", interval)):
         r.close()
         rows = (r.ev_path).read_text().splitlines()[1:]
         out[name] = [[int(v) for v in row.split(",")[:3]] for row in rows]
     return out
-
 
 
 def case_walls():

@@ -183,3 +183,7 @@ def test_watch_finds_every_break_of_a_failing_sample():
     assert set(watch) == set(ref)  # no break lost, none invented
     late = [watch[k] - ref[k] for k in ref]
     assert min(late) >= 0 and max(late) <= 25  # never early, at most one backstop late
+    # run.event_triggers false: the same breaks, each at the first 25-step scan after it
+    interval = {(a, b): s for s, a, b in r["interval"]}
+    assert set(interval) == set(ref)
+    assert all(interval[k] == -(-ref[k] // 25) * 25 for k in ref)

@@ -18,6 +18,8 @@ machine cannot fake, since both are timed in the same loop), full_scans, note. V
   every 50 steps), time series + guards every 50 steps;
 - ``step_loop``: a Python loop of ``O.step()`` with nothing else (the cost of driving YADE
   from Python at all, before any of our work);
+- ``runner_events_every_50``: as runner with ``run.event_triggers: false`` (no per-step
+  triggers; a full bond scan every 50 steps, events carry the step of that scan);
 - ``runner_scan_every_step``: as runner with a full (vectorised) bond scan after every step;
 - ``legacy``: the previous runner (commit 47d21b5): rotational damping every 10 steps, Python
   loop over the bonds every 50 steps;
@@ -65,7 +67,7 @@ def main(argv=None) -> int:
     ap.add_argument("--width", type=float, default=190.0)
     ap.add_argument("--height", type=float, default=120.0)
     ap.add_argument("--out", type=Path, required=True)
-    ap.add_argument("--variants", default="bare,runner,runner_scan_every_step,legacy")
+    ap.add_argument("--variants", default="bare,step_loop,runner,runner_events_every_50,runner_scan_every_step,legacy")
     ap.add_argument("--slow-variants", default="legacy_events_every_step",
                     help="run in the first round only (too slow to repeat)")
     ap.add_argument("--note", default="")
@@ -113,7 +115,8 @@ def main(argv=None) -> int:
     in_step = [0.0]  # seconds inside O.step() of the current round (the rest is ours)
     clock = time.perf_counter
 
-    def ours(steps, scan_every_step=False):
+    def ours(steps, scan_every_step=False, triggers=True):
+        rec.triggers = triggers
         for _ in range(steps):
             step = O.iter
             for c in ctrls:
@@ -163,6 +166,7 @@ def main(argv=None) -> int:
 
     run = {"bare": bare, "runner": ours, "step_loop": step_loop,
            "runner_scan_every_step": lambda s: ours(s, True),
+           "runner_events_every_50": lambda s: ours(s, triggers=False),
            "legacy": lambda s: legacy(s, 50),
            "legacy_events_every_step": lambda s: legacy(s, 1)}
     bare(a.warmup)

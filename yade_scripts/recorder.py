@@ -83,6 +83,7 @@ class Recorder:
         self._last_real, self._last_dissip = 0, 0.0
         self.n_scans = self.n_triggered = self.n_trig_tensile = self.n_trig_shear = 0
         self.n_deferred, self._pending, self._tokens = 0, False, self.SHEAR_BURST
+        self.triggers = True  # per-step break triggers (run.event_triggers)
         self.ts_path = self.work / "timeseries.csv"
         self.ev_path = self.work / "events.csv"
         self.ts_cols = ["step", "time"]
@@ -184,6 +185,8 @@ class Recorder:
         n_trig_tensile, n_trig_shear, n_deferred) go to meta.json."""
         if not len(self._idx):
             return 0
+        if not self.triggers:  # run.event_triggers false: a full scan every `every` steps only
+            return self.scan_bonds(step) if step % every == 0 else 0
         n_real = self._count_real()
         dissip = self._law.plasticDissipation() if self._law is not None else 0.0
         tens, shear = n_real < self._last_real, dissip > self._last_dissip

@@ -204,6 +204,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
 
     prog = Progress(target, O.iter, r["progress_seconds"])
     rec_every, ev_every = r["record_every"], r["events_every"]
+    rec.triggers = bool(r.get("event_triggers", True))
     snap_every, ck_every = r["snapshot_every"], r["checkpoint_every"]
     if O.iter == 0:
         rec.record(0)

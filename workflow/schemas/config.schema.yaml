@@ -170,6 +170,7 @@ $defs:
           newton_damping: {type: number, minimum: 0, exclusiveMaximum: 1}
           record_every: {type: integer, minimum: 1}
           events_every: {type: integer, minimum: 1}
+          event_triggers: {type: boolean, description: "per-step break triggers (default true); false: bond scans every events_every steps only"}
           snapshot_every: {$ref: "#/$defs/step"}
           vtk_every: {$ref: "#/$defs/step"}
           checkpoint_every: {$ref: "#/$defs/step"}
