@@ -559,6 +559,13 @@ scenes:
       open: {geometry: {ends: open}}
       round_welded: {geometry: {ends: round_welded}}
       square_welded: {geometry: {ends: square_welded}}
+      # seeds 2, 3 for the layer-end claim (C7-ends-square: one run per point needs 3 seeds)
+      open.s2: {seed: 2, geometry: {ends: open}}
+      round_welded.s2: {seed: 2, geometry: {ends: round_welded}}
+      square_welded.s2: {seed: 2, geometry: {ends: square_welded}}
+      open.s3: {seed: 3, geometry: {ends: open}}
+      round_welded.s3: {seed: 3, geometry: {ends: round_welded}}
+      square_welded.s3: {seed: 3, geometry: {ends: square_welded}}
 
   ch7_fidelity:
     # Issue 6 item 5 ("what quick loses"): the thesis's pinch-and-swell (c = 0.1, f = 0.015) and

@@ -1,9 +1,12 @@
 """Chapter 7 per-run summary: the existing analyses composed on one boudinage run (pure
 functions of the run's arrays/tables, model units, degrees).
 
-- fractures: :func:`analysis.fractures.fracture_traces` on the broken-bond events (link 2.5
-  mean radii, at least 3 breaks per trace), angles to the layer (direction ``-dip``) and to
-  sigma_1 (vertical: the confining walls; the side walls pull apart);
+- fractures: :func:`analysis.fractures.fracture_traces` on the layer-layer broken-bond events
+  (:func:`analysis.fractures.layer_events`; an elastic matrix's own breaks are counted apart as
+  ``n_broken_matrix``; link 2.5 mean radii, at least 3 breaks per trace), angles to the layer
+  (direction ``-dip``) and to sigma_1 (vertical: the confining walls; the side walls pull
+  apart); ``*_crossing`` means over the traces crossing >= half the layer thickness
+  (:func:`analysis.fractures.crossing_traces`, the claims' metric; the unfiltered means kept);
 - blocks: :func:`analysis.blocks.find_blocks` on the last snapshot (layer tag 1, min 5 discs),
   lengths along the initial layer direction, necks in the gaps;
 - rotation: the final blocks followed back through every snapshot
@@ -11,8 +14,12 @@ functions of the run's arrays/tables, model units, degrees).
   first snapshot, clockwise positive, thesis convention); sign consistency of the final
   rotations weighted by block size (blocks turning less than ``rot_tol`` deg not counted);
 - structure type: :func:`analysis.structure.classify_structure`;
-- first fracture: model extension (side walls) at which ``n_broken`` first reaches
-  ``first_fracture_bonds`` (default 5 bonds: a small crack, not one stray bond);
+- first fracture: model extension (side walls) at the first record at which the number of
+  broken layer-layer bonds reaches ``first_fracture_bonds`` (default 5 bonds: a small crack,
+  not one stray bond);
+- end blocks (Fig 7-22): ``end_rotation_excess`` = mean |final rotation| of the first and last
+  block along the layer minus the size-weighted mean |final rotation| of the inner blocks
+  (NaN with fewer than 3 blocks): how much more the layer's end blocks turn than the rest;
 - stresses: mean sigma_xx, sigma_yy over the last ``tail`` fraction of the time series
   (:func:`analysis.mohr.stresses_from_timeseries`).
 """
@@ -23,7 +30,13 @@ import numpy as np
 import pandas as pd
 
 from analysis.blocks import find_blocks, first_fracture_strain, neck_thickness, thickness_profile
-from analysis.fractures import fracture_traces, mean_angle
+from analysis.fractures import (
+    broken_count_at,
+    crossing_traces,
+    fracture_traces,
+    layer_events,
+    mean_angle,
+)
 from analysis.mohr import stresses_from_timeseries
 from analysis.rotation import fixed_set_rotation_series, sign_consistency
 from analysis.strain import wall_extension
@@ -41,6 +54,8 @@ def run_summary(spec: dict, ts: pd.DataFrame, events: pd.DataFrame, snapshots: l
     last = snapshots[-1]
     rad = np.asarray(last["radius"])
     layer = np.asarray(last["tag"]) == LAYER_TAG
+    n_events_all = len(events)
+    events = layer_events(events, last["ids"], last["tag"], LAYER_TAG)
     # fractures
     if len(events):
         _, traces = fracture_traces(events, float(rad[layer].mean()), layer_angle_deg=angle,
@@ -78,8 +93,17 @@ def run_summary(spec: dict, ts: pd.DataFrame, events: pd.DataFrame, snapshots: l
         min_thickness=float(th.min()) if len(th) else None)
     # strain, first fracture, stresses
     ext = np.asarray(wall_extension(ts), float)
-    ff = first_fracture_strain(ext, ts["n_broken"].to_numpy(float),
-                               threshold=first_fracture_bonds)
+    n_layer_broken = broken_count_at(ts["step"], events["step"]) if len(events) else (
+        np.zeros(len(ts)))
+    ff = first_fracture_strain(ext, n_layer_broken, threshold=first_fracture_bonds)
+    cross = crossing_traces(traces, thick0) if len(traces) else traces
+    if len(r_final) >= 3:
+        order = final_rot.sort_values("block")
+        r_abs, n_b = np.abs(order["rotation_deg"].to_numpy(float)), order["n"].to_numpy(float)
+        end_excess = float(0.5 * (r_abs[0] + r_abs[-1])
+                           - np.average(r_abs[1:-1], weights=n_b[1:-1]))
+    else:
+        end_excess = float("nan")
     s = stresses_from_timeseries(ts)
     n_tail = max(1, int(tail * len(s)))
     lengths = blocks["length"].to_numpy(float) if len(blocks) else np.array([])
@@ -88,12 +112,18 @@ def run_summary(spec: dict, ts: pd.DataFrame, events: pd.DataFrame, snapshots: l
         "scene": spec["scene"], "variant": spec["variant"], "preset": spec["preset"],
         "seed": spec["seed"], "cohesion": m["cohesion"], "confining": ld["confining_stress"],
         "dip": g["dip"], "thickness": thick0, "ends": g["ends"],
+        "matrix": m.get("matrix", "ductile"),
         "final_extension": float(ext[-1]),
         "n_bonds0": int((ts["n_bonds"] + ts["n_broken"]).max()),
-        "n_broken": int(ts["n_broken"].iloc[-1]),
+        "n_broken": int(len(events)),
+        "n_broken_matrix": int(n_events_all - len(events)),
         "n_traces": int(len(traces)),
         "mean_angle_to_layer": mean_angle(traces, "angle_to_layer_deg"),
         "mean_angle_to_sigma1": mean_angle(traces, "angle_to_sigma1_deg"),
+        "n_traces_crossing": int(len(cross)),
+        "mean_angle_to_layer_crossing": mean_angle(cross, "angle_to_layer_deg"),
+        "mean_angle_to_sigma1_crossing": mean_angle(cross, "angle_to_sigma1_deg"),
+        "end_rotation_excess": end_excess,
         "frac_tensile": (float(np.average(traces["frac_tensile"], weights=traces["n_events"]))
                          if len(traces) else np.nan),
         "n_blocks": int(len(blocks)),

@@ -19,7 +19,16 @@ Method:
 3. **Length**: extent of the midpoints along the trace axis (max - min projection);
    ``width`` the extent across it; ``extent_across_layer`` the extent along the layer normal
    (compare with the layer thickness to see whether a trace crosses the layer).
-4. **Mode** from the fraction of the trace's events that are tensile: ``tensile`` if
+4. **Crossing traces** (:func:`crossing_traces`, the orientation metric of the ch. 7 claims
+   since the quick runs): only traces whose ``extent_across_layer`` is at least
+   ``min_fraction`` (default 0.5) of the layer thickness. Why: in a layer only ~4 discs thick a
+   crack through the layer is ~4 bond midpoints long, shorter than the spread of breaks along
+   a layer edge, so the PCA axis of a short or edge-parallel cluster follows the layer (the
+   smoke/quick runs gave a mean of 26-63 deg to the layer for visibly layer-normal cracks).
+   A trace that spans at least half the thickness is a crack *through* the layer, and its
+   axis is the crack's. This is a definition of what a fracture is, fixed before it was
+   applied to the claim runs; the unfiltered mean stays in the claims table as its own row.
+5. **Mode** from the fraction of the trace's events that are tensile: ``tensile`` if
    ``frac_tensile >= mode_split[1]`` (default 0.75), ``shear`` if ``<= mode_split[0]``
    (default 0.25), otherwise ``hybrid``.
 """
@@ -150,3 +159,27 @@ def mean_angle(table: pd.DataFrame, column: str = "angle_to_layer_deg", weight: 
         return float("nan")
     w = None if weight is None else table[weight].to_numpy(dtype=float)
     return float(np.average(table[column].to_numpy(dtype=float), weights=w))
+
+
+def crossing_traces(table: pd.DataFrame, thickness: float, min_fraction: float = 0.5):
+    """Traces that cross at least ``min_fraction`` of a layer ``thickness`` (model units) along
+    the layer normal (module doc, item 4)."""
+    if len(table) == 0:
+        return table
+    return table[table["extent_across_layer"] >= min_fraction * float(thickness)]
+
+
+def layer_events(events: pd.DataFrame, ids, tags, layer_tag: int = 1) -> pd.DataFrame:
+    """Breaks of bonds whose two discs both carry ``layer_tag`` (an elastic matrix has bonds of
+    its own; the layer's fractures are the layer-layer breaks). ``ids``/``tags`` per disc."""
+    if len(events) == 0:
+        return events
+    lay = {int(i) for i, t in zip(ids, tags, strict=True) if int(t) == layer_tag}
+    keep = events["id1"].map(lambda i: int(i) in lay) & events["id2"].map(lambda i: int(i) in lay)
+    return events[keep.to_numpy(bool)].reset_index(drop=True)
+
+
+def broken_count_at(steps, event_steps) -> np.ndarray:
+    """Number of events with step <= each of ``steps`` (time-series sampling of a break count)."""
+    ev = np.sort(np.asarray(event_steps, dtype=float))
+    return np.searchsorted(ev, np.asarray(steps, dtype=float), side="right")

@@ -87,3 +87,44 @@ def test_mode_thresholds_and_empty():
     labels, tab = fracture_traces(empty, 0.5)
     assert len(labels) == 0 and len(tab) == 0
     assert np.isnan(mean_angle(tab))
+
+
+def test_crossing_traces_drop_the_layer_edge_artefact():
+    """A thin layer (thickness 2, direction -10 deg) with one crack through it (normal to the
+    layer, 5 breaks across) and a row of breaks along its lower edge (12 breaks, 0.5 apart):
+    the unfiltered event-weighted mean angle is pulled towards the layer; keeping traces that
+    span >= half the thickness leaves the crack, at 90 deg to the layer."""
+    from analysis.fractures import crossing_traces
+
+    lay = -10.0
+    u = np.array([np.cos(np.radians(lay)), np.sin(np.radians(lay))])
+    n = np.array([-u[1], u[0]])
+    across = pd.DataFrame({"step": 1, "id1": range(5), "id2": range(100, 105),
+                           "x": 10 * u[0] + np.linspace(-0.9, 0.9, 5) * n[0],
+                           "y": 10 * u[1] + np.linspace(-0.9, 0.9, 5) * n[1],
+                           "nx": 1.0, "ny": 0.0, "mode": "tensile"})
+    s = np.arange(12) * 0.5
+    edge = pd.DataFrame({"step": 2, "id1": range(5, 17), "id2": range(105, 117),
+                         "x": -20 * u[0] + s * u[0] - 1.0 * n[0],
+                         "y": -20 * u[1] + s * u[1] - 1.0 * n[1],
+                         "nx": 0.0, "ny": 1.0, "mode": "shear"})
+    _, tab = fracture_traces(pd.concat([across, edge], ignore_index=True), mean_radius=0.4,
+                             layer_angle_deg=lay)
+    assert len(tab) == 2
+    assert mean_angle(tab) == pytest.approx((5 * 90.0 + 12 * 0.0) / 17, abs=1.0)
+    cross = crossing_traces(tab, thickness=2.0)
+    assert len(cross) == 1 and int(cross["n_events"].iloc[0]) == 5
+    assert mean_angle(cross) == pytest.approx(90.0, abs=1e-6)
+    assert cross["extent_across_layer"].iloc[0] == pytest.approx(1.8)
+    assert len(crossing_traces(tab, thickness=4.0)) == 0  # 1.8 < 0.5 x 4
+
+
+def test_layer_events_and_broken_count():
+    from analysis.fractures import broken_count_at, layer_events
+
+    ev = pd.DataFrame({"step": [10, 20, 30, 40], "id1": [1, 1, 3, 2], "id2": [2, 3, 4, 5],
+                       "x": 0.0, "y": 0.0, "nx": 1.0, "ny": 0.0, "mode": "tensile"})
+    ids, tags = [1, 2, 3, 4, 5], [1, 1, 2, 2, 1]  # 3, 4 elastic matrix
+    lay = layer_events(ev, ids, tags, 1)
+    assert lay["step"].tolist() == [10, 40]  # (1,2) and (2,5); (1,3), (3,4) involve matrix
+    assert broken_count_at([0, 10, 35, 40, 100], lay["step"]).tolist() == [0, 1, 1, 2, 2]

@@ -18,7 +18,8 @@ from conftest import PY, ROOT, run_env
 from analysis.boudinage import monotone_increasing, run_summary
 from analysis.run_io import load_events, load_snapshots, load_timeseries
 
-CH7 = ["ch7_structure", "ch7_cohesion", "ch7_rotation", "ch7_ends"]
+CH7 = ["ch7_structure", "ch7_cohesion", "ch7_rotation", "ch7_ends", "ch7_elastic", "ch7_matrix",
+       "ch7_double", "ch7_confining", "ch7_large", "ch7_fidelity"]
 
 
 def config():
@@ -61,23 +62,31 @@ def tiny_spec():
     return spec
 
 
-@pytest.mark.yade
-def test_ch7_scene_runs_walls_follow_targets_and_layer_fractures(tmp_path):
-    spec = tiny_spec()
+def run_tiny(spec, tmp_path, name="run"):
+    """Packing + one run through the runner; returns (run dir, meta)."""
     p = spec["packing"]
     pk = tmp_path / "p.npz"
-    subprocess.run([PY, str(ROOT / "yade_scripts/make_packing.py"), "--width", str(p["width"]),
-                    "--height", str(p["height"]), "--r-min", str(p["r_min"]), "--r-max",
-                    str(p["r_max"]), "--seed", "1", "--out", str(pk)], check=True,
-                   env=run_env(), capture_output=True, timeout=300)
-    out = tmp_path / "run"
+    if not pk.exists():
+        subprocess.run([PY, str(ROOT / "yade_scripts/make_packing.py"), "--width",
+                        str(p["width"]), "--height", str(p["height"]), "--r-min",
+                        str(p["r_min"]), "--r-max", str(p["r_max"]), "--seed",
+                        str(spec["seed"]), "--out", str(pk)], check=True, env=run_env(),
+                       capture_output=True, timeout=300)
+    out = tmp_path / name
     out.mkdir()
     (out / "spec.json").write_text(json.dumps(spec))
     r = subprocess.run([PY, str(ROOT / "yade_scripts/run_scene.py"), "--spec",
                         str(out / "spec.json"), "--packing", str(pk), "--out", str(out)],
                        cwd=ROOT, env=run_env(), capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
-    meta = json.loads((out / "meta.json").read_text())
+    return out, json.loads((out / "meta.json").read_text())
+
+
+@pytest.mark.yade
+def test_ch7_scene_runs_walls_follow_targets_and_layer_fractures(tmp_path):
+    spec = tiny_spec()
+    p = spec["packing"]
+    out, meta = run_tiny(spec, tmp_path)
     assert meta["status"] == "completed" and meta["steps"] == spec["run"]["steps"]
     assert meta["dt"] == pytest.approx(specs.scene_dt(spec))
     assert meta["particle_steps_per_s"] > 0
@@ -108,3 +117,79 @@ def test_ch7_scene_runs_walls_follow_targets_and_layer_fractures(tmp_path):
     tag = dict(zip(snap["ids"].tolist(), snap["tag"].tolist(), strict=True))
     assert all(tag[a] == 1 and tag[b] == 1 for a, b in snap["bonds"][:200])
     assert isinstance(pd.read_csv(out / "events.csv"), pd.DataFrame)
+
+
+def pair_tags(snap):
+    tag = dict(zip(snap["ids"].tolist(), snap["tag"].tolist(), strict=True))
+    return [tuple(sorted((tag[a], tag[b]))) for a, b in snap["bonds"]]
+
+
+def check_soft_rows(out, snaps, ts, rmax):
+    """Elastic-matrix discs within r_max of a side edge move with their wall along x (exactly)
+    and slide freely along it."""
+    first, last = snaps[0], snaps[-1]
+    x0 = first["pos"][:, 0]
+    el = first["tag"] == 2
+    w0 = ts["right_pos"].iloc[0]
+    end = ts[ts["step"] == last["step"]].iloc[0]
+    for sel, wall in ((el & (x0 < rmax), "left"), (el & (x0 > w0 - rmax), "right")):
+        assert sel.sum() >= 3
+        dx = last["pos"][sel, 0] - x0[sel]
+        assert dx == pytest.approx(np.full(sel.sum(), end[f"{wall}_pos"] - ts[f"{wall}_pos"]
+                                           .iloc[0]), abs=1e-9)
+        assert np.abs(last["pos"][sel, 1] - first["pos"][sel, 1]).max() > 1e-6
+
+
+@pytest.mark.yade
+def test_ch7_elastic_matrix_layer_bonds_get_the_layer_strength(tmp_path):
+    """Elastic matrix: all discs bonded; interface bonds are matrix bonds; the layer-layer bonds
+    get the layer's strength after the bonding step (LayerBonds). With a weak layer
+    (C2 = 0.0005) in a strong matrix (C1 = 0.5) nearly all breaks are layer-layer; with the
+    strengths swapped nearly none are (without LayerBonds both runs would be identical)."""
+    base = specs.resolve(config(), "ch7_elastic", "c0.05.s1", "smoke")
+    frac = {}
+    for name, c_layer, c_matrix in (("weak", 0.0005, 0.5), ("strong", 0.5, 0.0005)):
+        spec = json.loads(json.dumps(base))
+        spec["material"].update(cohesion=c_layer, matrix_cohesion=c_matrix)
+        out, meta = run_tiny(spec, tmp_path, name)
+        assert meta["status"] == "completed"
+        snaps = load_snapshots(out)
+        ts = load_timeseries(out)
+        pairs = set(pair_tags(snaps[1]))  # snapshot 0 is before the bonding step
+        assert {(1, 1), (1, 2), (2, 2)} <= pairs and set(snaps[0]["tag"].tolist()) == {1, 2}
+        ev = load_events(out)
+        assert len(ev) >= 10
+        tag = dict(zip(snaps[0]["ids"].tolist(), snaps[0]["tag"].tolist(), strict=True))
+        frac[name] = float(np.mean([tag[a] == 1 and tag[b] == 1
+                                    for a, b in zip(ev["id1"], ev["id2"], strict=True)]))
+        check_soft_rows(out, snaps, ts, spec["packing"]["r_max"])
+        if name == "weak":
+            summary, *_ = run_summary(spec, ts, ev, snaps)
+            assert summary["matrix"] == "elastic" and summary["n_broken"] >= 10
+            assert np.isfinite(summary["first_fracture_strain"])
+    assert frac["weak"] >= 0.9
+    assert frac["strong"] <= 0.1
+
+
+@pytest.mark.yade
+def test_ch7_double_matrix_band_bonded_viscous_outside(tmp_path):
+    """Double matrix: layer (1) inside a bonded elastic band (2) of band_thickness inside the
+    quasi-viscous matrix (0): no bond touches a viscous disc, band discs lie within half the
+    band thickness of the layer's centre line, the band's edge discs follow the side walls,
+    and the viscous hook ran."""
+    spec = specs.resolve(config(), "ch7_double", "cm0.1_cl0.01", "smoke")
+    out, meta = run_tiny(spec, tmp_path)
+    assert meta["hook_seconds"].get("ViscousMatrixHook") is not None
+    snaps = load_snapshots(out)
+    first = snaps[0]
+    assert set(first["tag"].tolist()) == {0, 1, 2}
+    pairs = pair_tags(snaps[1])  # snapshot 0 is before the bonding step
+    assert len(pairs) > 50 and all(0 not in p for p in pairs)
+    w, h = spec["packing"]["width"], spec["packing"]["height"]
+    a = np.radians(-spec["geometry"]["dip"])
+    rel = first["pos"][:, :2] - (0.5 * w, 0.5 * h)
+    dist = np.abs(-rel[:, 0] * np.sin(a) + rel[:, 1] * np.cos(a))
+    band = spec["geometry"]["band_thickness"]
+    assert dist[first["tag"] == 2].max() <= 0.5 * band + 1e-9
+    assert dist[first["tag"] == 0].min() > 0.5 * band - 1e-9
+    check_soft_rows(out, snaps, load_timeseries(out), spec["packing"]["r_max"])

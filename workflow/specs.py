@@ -335,3 +335,4 @@ def scene_run_files(scene: str, variants, name: str) -> list[str]:
 # the rotation variants of Figs 7-20/7-21
 CH7_EVOLUTION = {"06": "c0.1_f0.015", "07": "c0.1_f0.01", "08": "c0.15_f0.01"}
 CH7_ROTATION = {"20": "c0.01_", "21": "c0.015_"}
+CH7_STATES = {"09": "ch7_large", "12": "ch7_confining", "14": "ch7_double", "19": "ch7_elastic"}

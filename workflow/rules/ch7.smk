@@ -4,13 +4,17 @@
 # Runs are the `simulate` rule's (scenes ch7_*, variants of the preset); per-run analysis tables
 # in results/tables/ch7/<scene>/<variant>/, chapter tables, claims and figures fig_7_NN.png.
 
-CH7_SCENES = ["ch7_structure", "ch7_cohesion", "ch7_rotation", "ch7_ends"]
-CH7_VARIANTS = {s: specs.preset_variants(config, s, PRESET) for s in CH7_SCENES}
+CH7_SCENES = ["ch7_structure", "ch7_cohesion", "ch7_rotation", "ch7_ends", "ch7_elastic",
+              "ch7_matrix", "ch7_double", "ch7_confining", "ch7_large"]
+CH7_VARIANTS = {s: specs.preset_variants(config, s, PRESET)
+                for s in CH7_SCENES + ["ch7_fidelity"]}
 CH7_RUNS = [(s, v) for s in CH7_SCENES for v in CH7_VARIANTS[s]]
+CH7_S1 = {s: [v for v in CH7_VARIANTS[s] if not v.endswith((".s2", ".s3"))] for s in CH7_SCENES}
 
 
 localrules:
     ch7,
+    ch7_fidelity,
 
 
 rule ch7:
@@ -25,9 +29,31 @@ rule ch7:
         "results/figures/fig_7_16.png",
         "results/figures/fig_7_20.png",
         "results/figures/fig_7_22.png",
+        [f"results/figures/fig_7_{n:02d}.png" for n in (9, 12, 13, 14, 15, 17, 19)],
         [f"results/figures/fig_7_{n:02d}.png" for n in (6, 7, 8)
          if PRESET != "smoke"],
         ["results/figures/fig_7_21.png"] if PRESET != "smoke" else [],
+
+
+rule ch7_fidelity:
+    # issue 6 item 5: quick vs 4x slower loading for the thesis's pinch-and-swell and torn cases
+    # (its own target: not part of the quick chapter's budget)
+    input:
+        "results/tables/ch7_fidelity.csv",
+
+
+rule ch7_fidelity_table:
+    input:
+        fine=[f"results/tables/ch7/ch7_fidelity/{v}/summary.json"
+              for v in CH7_VARIANTS["ch7_fidelity"]],
+        quick=[f"results/tables/ch7/ch7_structure/{v}/summary.json"
+               for v in CH7_VARIANTS["ch7_fidelity"]],
+    output:
+        "results/tables/ch7_fidelity.csv",
+    log:
+        "results/tables/ch7_fidelity.log",
+    script:
+        "../scripts/ch7_fidelity.py"
 
 
 rule ch7_run_analysis:
@@ -122,6 +148,7 @@ rule fig_7_11:
         "results/figures/fig_7_11.png",
     params:
         scene="ch7_cohesion",
+        by="cohesion",
         title="Fig 7-11: Mohr circles of the cohesion series",
         preset_note="materials.csv",
     log:
@@ -132,12 +159,15 @@ rule fig_7_11:
 
 rule fig_7_16:
     input:
-        traces=[f"results/tables/ch7/{s}/{v}/traces.csv" for s, v in CH7_RUNS],
-        example=f"results/runs/ch7_rotation/{CH7_VARIANTS['ch7_rotation'][0]}/meta.json",
+        traces=[f"results/tables/ch7/{s}/{v}/traces.csv" for s, v in CH7_RUNS
+                if s not in ("ch7_elastic", "ch7_double")],
+        example=f"results/runs/ch7_matrix/{CH7_VARIANTS['ch7_matrix'][0]}/meta.json",
     output:
         "results/figures/fig_7_16.png",
     params:
-        title="Fig 7-16: fracture orientation in the ductile matrix (all ch. 7 runs)",
+        column="angle_to_layer_deg",
+        xlabel="angle trace - layer [deg] (90 = normal to the layer)",
+        title="Fig 7-16: fracture orientation in the ductile matrix (all ductile ch. 7 runs)",
     log:
         "results/figures/fig_7_16.log",
     script:
@@ -177,3 +207,71 @@ rule fig_7_22:
         "results/figures/fig_7_22.log",
     script:
         "../scripts/ch7_fig_states.py"
+
+
+rule fig_7_17:
+    input:
+        traces=[f"results/tables/ch7/ch7_elastic/{v}/traces.csv"
+                for v in CH7_VARIANTS["ch7_elastic"]],
+        example=f"results/runs/ch7_elastic/{CH7_VARIANTS['ch7_elastic'][0]}/meta.json",
+    output:
+        "results/figures/fig_7_17.png",
+    params:
+        column="angle_to_sigma1_deg",
+        xlabel="angle trace - sigma_1 (vertical) [deg] (0 = parallel)",
+        title="Fig 7-17: fracture orientation in the elastic matrix (ch7_elastic runs)",
+    log:
+        "results/figures/fig_7_17.log",
+    script:
+        "../scripts/ch7_fig_fractures.py"
+
+
+rule fig_7_states:
+    # final states: 7-9 large model, 7-12 confining series, 7-14 double matrix, 7-19 elastic
+    # matrix (c = 0.05, 0.15; final state, not the first-fracture snapshot); seed 1
+    input:
+        metas=lambda wc: specs.scene_run_files(specs.CH7_STATES[wc.n],
+                                               CH7_S1[specs.CH7_STATES[wc.n]], "meta.json"),
+    output:
+        "results/figures/fig_7_{n}.png",
+    wildcard_constraints:
+        n="09|12|14|19",
+    params:
+        mode="final",
+        title=lambda wc: f"Fig 7-{int(wc.n)}: final states, {specs.CH7_STATES[wc.n]} (seed 1)",
+    log:
+        "results/figures/fig_7_{n}.log",
+    script:
+        "../scripts/ch7_fig_states.py"
+
+
+rule fig_7_15:
+    input:
+        metas=specs.scene_run_files("ch7_double", CH7_VARIANTS["ch7_double"][:1], "meta.json"),
+    output:
+        "results/figures/fig_7_15.png",
+    params:
+        mode="evolution",
+        title="Fig 7-15: evolution in the double matrix (elastic band c = 0.1, layer c = 0.01)",
+    log:
+        "results/figures/fig_7_15.log",
+    script:
+        "../scripts/ch7_fig_states.py"
+
+
+rule fig_7_13:
+    input:
+        runs="results/tables/ch7_runs.csv",
+        materials="results/calibration/materials.csv",
+        example=f"results/runs/ch7_confining/{CH7_VARIANTS['ch7_confining'][0]}/meta.json",
+    output:
+        "results/figures/fig_7_13.png",
+    params:
+        scene="ch7_confining",
+        by="confining",
+        title="Fig 7-13: Mohr circles of the confining-force series",
+        preset_note="materials.csv",
+    log:
+        "results/figures/fig_7_13.log",
+    script:
+        "../scripts/ch7_fig_mohr.py"

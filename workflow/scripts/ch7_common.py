@@ -29,12 +29,14 @@ def snapshot(path, which: float = 1.0) -> dict:
 
 
 def draw_state(ax, snap, spec, title=None):
-    """Discs: matrix grey, layer coloured by block (loose layer discs black)."""
+    """Discs: quasi-viscous matrix grey, elastic matrix light blue, layer coloured by block
+    (loose layer discs black)."""
     pos, rad, tag = snap["pos"][:, :2], snap["radius"], snap["tag"]
     lab, _ = find_blocks(snap["ids"], pos, rad, tag, snap["bonds"], 1,
                          layer_angle_deg=-spec["geometry"]["dip"], min_size=5)
     cmap = plt.get_cmap("tab20")
     col = np.where(tag[:, None] == 1, (0.0, 0.0, 0.0, 1.0), (0.82, 0.82, 0.82, 1.0))
+    col[tag == 2] = (0.65, 0.8, 0.95, 1.0)  # elastic (bonded) matrix
     col[lab >= 0] = cmap(lab[lab >= 0] % 20)
     ec = EllipseCollection(2 * rad, 2 * rad, 0, units="xy", offsets=pos,
                            offset_transform=ax.transData, facecolors=col, linewidths=0)
@@ -52,6 +54,8 @@ def draw_state(ax, snap, spec, title=None):
 def caption(spec) -> str:
     m, ld, g = spec["material"], spec["loading"], spec["geometry"]
     return (f"{spec['preset']}: {spec['packing']['width']:g} x {spec['packing']['height']:g}, "
-            f"layer {g['thickness']:g} thick, dip {g['dip']:g}, ends {g['ends']}, "
+            f"{m.get('matrix', 'ductile')} matrix"
+            + (f" (c_m {m['matrix_cohesion']:g})" if "matrix_cohesion" in m else "")
+            + f", layer {g['thickness']:g} thick, dip {g['dip']:g}, ends {g['ends']}, "
             f"density {m['density']:g} (mass scaling), rate {ld['strain_rate']:g}, "
             f"final extension {ld['final_strain']:g}")

@@ -1,26 +1,41 @@
-"""Snakemake script: Fig 7-16, orientation of the fracture traces to the layer in the ductile
-matrix (histogram over every chapter-7 run, event-weighted) and the traces of one run."""
+"""Snakemake script: Figs 7-16 / 7-17, orientation of the fracture traces (``params.column``:
+angle to the layer or to sigma_1; histogram over the given runs, event-weighted; all traces
+and the traces crossing >= half the layer thickness, analysis.fractures.crossing_traces) and
+the traces of one run."""
 
+import json
 import sys
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from ch7_common import caption, draw_state, plt, snapshot, spec_of
 
+from analysis.fractures import crossing_traces
+
 sm = snakemake  # noqa: F821 - injected by Snakemake
 sys.stderr = open(sm.log[0], "w")
-tr = pd.concat([pd.read_csv(p) for p in sm.input.traces if len(pd.read_csv(p))] or
-               [pd.DataFrame(columns=["angle_to_layer_deg", "n_events"])])
+col = sm.params.column
+alls, cross = [], []
+for p in sm.input.traces:
+    t = pd.read_csv(p)
+    if len(t):
+        thick = json.loads((Path(p).parent / "summary.json").read_text())["thickness"]
+        alls.append(t)
+        cross.append(crossing_traces(t, thick))
 fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.4), gridspec_kw={"width_ratios": [1, 2]})
-if len(tr):
-    a1.hist(tr["angle_to_layer_deg"].astype(float), bins=np.arange(0, 91, 7.5),
-            weights=tr["n_events"].astype(float))
-    mean = np.average(tr["angle_to_layer_deg"].astype(float), weights=tr["n_events"])
-    a1.axvline(mean, color="r", label=f"mean {mean:.1f}")
-    a1.legend(fontsize=7)
-a1.set_xlabel("angle trace - layer [deg] (90 = normal)")
+for tabs, label, style in ((alls, "all traces", "step"), (cross, "crossing >= 1/2 thickness",
+                                                           "stepfilled")):
+    tr = pd.concat(tabs) if tabs else pd.DataFrame(columns=[col, "n_events"])
+    if len(tr):
+        w = tr["n_events"].astype(float)
+        mean = np.average(tr[col].astype(float), weights=w)
+        a1.hist(tr[col].astype(float), bins=np.arange(0, 91, 7.5), weights=w, histtype=style,
+                alpha=0.6, label=f"{label}: {len(tr)}, mean {mean:.1f}")
+a1.legend(fontsize=6)
+a1.set_xlabel(sm.params.xlabel, fontsize=8)
 a1.set_ylabel("broken bonds")
-a1.set_title(f"{len(tr)} traces, {len(sm.input.traces)} runs", fontsize=8)
+a1.set_title(f"{len(sm.input.traces)} runs", fontsize=8)
 ex = sm.input.example
 spec = spec_of(ex)
 draw_state(a2, snapshot(ex, 1.0), spec, f"{spec['scene']}/{spec['variant']}")

@@ -143,11 +143,108 @@ if len(ro):
           "longest block per run, c = 0.01, 3 seeds",
           "; ".join(f"dip {d:g}: {ms(x)}" for d, x in gm),
           "increasing with dip", monotone_increasing(gm.mean().to_numpy()))
-fr = runs[runs["n_traces"] > 0]
+
+def near(values, target, tol):
+    v = np.asarray(values, float)
+    v = v[np.isfinite(v)]
+    return len(v) > 0 and abs(float(v.mean()) - target) <= tol
+
+
+duct = runs[runs["matrix"] == "ductile"]
+fr = duct[duct["n_traces"] > 0]
 claim("C7-fracture-normal-ductile", "7.3.2, Fig 7-16",
+      "in a ductile matrix the fractures are normal to the layer (old metric: all traces)",
+      "event-weighted mean acute angle trace-layer per run, all traces (PCA of short traces "
+      "follows the layer edge: kept for comparison), mean +/- std over ductile runs",
+      ms(fr["mean_angle_to_layer"]), "90 +/- 15", near(fr["mean_angle_to_layer"], 90.0, 15.0))
+fc = duct[duct["n_traces_crossing"] > 0]
+claim("C7-fracture-normal-ductile-crossing", "7.3.2, Fig 7-16",
       "in a ductile matrix the fractures are normal to the layer",
-      "event-weighted mean acute angle trace-layer per run, mean +/- std over runs",
-      ms(fr["mean_angle_to_layer"]), "90 +/- 15",
-      len(fr) > 0 and abs(float(fr["mean_angle_to_layer"].mean()) - 90.0) <= 15.0)
+      "event-weighted mean acute angle trace-layer per run over traces crossing >= 1/2 the "
+      "layer thickness (analysis.fractures.crossing_traces), mean +/- std over ductile runs",
+      ms(fc["mean_angle_to_layer_crossing"]), "90 +/- 15",
+      near(fc["mean_angle_to_layer_crossing"], 90.0, 15.0))
+el = runs[runs["scene"] == "ch7_elastic"]
+mx = runs[runs["scene"] == "ch7_matrix"]
+if len(el):
+    dip = float(el["dip"].iloc[0])
+    claim("C7-fracture-sigma1-elastic", "7.3.2, Fig 7-17, 7.5 (3)",
+          f"in an elastic matrix (equal E) the fractures are parallel to sigma_1 (dip {dip:g})",
+          "event-weighted mean acute angle trace-sigma_1 (vertical) per run, crossing traces, "
+          "ch7_elastic runs (both cohesions, 3 seeds)",
+          ms(el["mean_angle_to_sigma1_crossing"]), "0 +/- 15",
+          near(el["mean_angle_to_sigma1_crossing"], 0.0, 15.0))
+    claim("C7-fracture-sigma1-elastic-alltraces", "7.3.2, Fig 7-17",
+          "in an elastic matrix the fractures are parallel to sigma_1 (old metric: all traces)",
+          "event-weighted mean acute angle trace-sigma_1 per run, all traces",
+          ms(el["mean_angle_to_sigma1"]), "0 +/- 15", near(el["mean_angle_to_sigma1"], 0.0, 15.0))
+if len(el) and len(mx):
+    a_el, a_mx = el["mean_angle_to_sigma1_crossing"], mx["mean_angle_to_sigma1_crossing"]
+    claim("C7-fracture-matrix-contrast", "7.3.2, Figs 7-16, 7-17, 7.4",
+          "the matrix sets the fracture orientation: closer to sigma_1 in the elastic matrix "
+          "than in the ductile one (same geometry, dip 30)",
+          "mean acute angle crossing trace-sigma_1: elastic vs ductile (ch7_matrix)",
+          f"elastic {ms(a_el)}; ductile {ms(a_mx)}", "elastic < ductile",
+          np.nanmean(a_el) < np.nanmean(a_mx) if np.isfinite(a_el).any()
+          and np.isfinite(a_mx).any() else False)
+    claim("C7-fracture-normal-ductile-d30", "7.3.2, Fig 7-16",
+          "in a ductile matrix the fractures are normal to the layer, at dip 30 too",
+          "mean acute angle crossing trace-layer, ch7_matrix (ductile, dip 30, 3 seeds)",
+          ms(mx["mean_angle_to_layer_crossing"]), "90 +/- 15",
+          near(mx["mean_angle_to_layer_crossing"], 90.0, 15.0))
+if len(el):
+    g = el.groupby("cohesion")["first_fracture_strain"]
+    claim("C7-first-fracture-elastic", "7.3.2, Fig 7-19",
+          "elastic matrix: the first fracture needs more strain at higher cohesion",
+          "model extension at the 5th broken layer-layer bond (nan: never), 3 seeds",
+          "; ".join(f"c={c:g}: {ms(x)}" for c, x in g), "increasing with cohesion",
+          monotone_increasing(g.mean().to_numpy()))
+    want = {0.05: 0.031, 0.15: 0.077}
+    got = g.mean()
+    ok = all(c in got.index and np.isfinite(got[c]) and 0.5 <= got[c] / w <= 2.0
+             for c, w in want.items())
+    claim("C7-first-fracture-elastic-values", "7.3.2, Fig 7-19",
+          "elastic matrix: first fracture at 3.1 % strain (c = 0.05) and 7.7 % (c = 0.15)",
+          "mean first-fracture extension per cohesion, 3 seeds",
+          "; ".join(f"c={c:g}: {got.get(c, np.nan):.3g}" for c in want),
+          "0.031, 0.077 (within a factor 2)", ok)
+cf = runs[runs["scene"] == "ch7_confining"]
+if len(cf):
+    expect = {0.01: "torn", 0.03: "domino", 0.06: "domino"}
+    for f, t in expect.items():
+        r = cf[np.isclose(cf["confining"], f)]
+        if len(r):
+            types = r["structure"].value_counts()
+            claim(f"C7-confining-type-f{f:g}", "7.3.1, Figs 7-12, 7-13",
+                  f"confining force {f:g} gives {t} boudins (text: low f torn from tensile "
+                  "fractures, f = 0.03 domino from hybrid ones, high f slipped asymmetric "
+                  "blocks from shear fractures; the classifier's closest type: domino)",
+                  "majority structure type over 3 seeds (c = 0.01, layer 6 of 24 at quick)",
+                  ", ".join(f"{k} x{n}" for k, n in types.items()), t, types.index[0] == t)
+    g = cf.groupby("confining")["frac_tensile"]
+    claim("C7-confining-mode", "7.3.1, Figs 7-12, 7-13",
+          "the higher the confining force, the less tensile the fractures (tensile, hybrid, "
+          "shear)", "event-weighted tensile fraction of the layer's trace breaks, 3 seeds",
+          "; ".join(f"f={f:g}: {ms(x)}" for f, x in g), "decreasing with f",
+          monotone_increasing(-g.mean().to_numpy()))
+lg = runs[runs["scene"] == "ch7_large"]
+if len(lg):
+    types = lg["structure"].value_counts()
+    claim("C7-large-not-separated", "7.3.1, Fig 7-9",
+          "1500 x 430, dip 10, c = 0.075, f = 0.03: asymmetric boudins from shear fractures "
+          "that do not separate", "structure types and blocks over 3 seeds (quick: 80 x 24)",
+          ", ".join(f"{k} x{n}" for k, n in types.items())
+          + f"; blocks {ms(lg['n_blocks'])}", ">= 2 blocks, not torn",
+          float(lg["n_blocks"].median()) >= 2 and types.index[0] != "torn")
+en = runs[runs["scene"] == "ch7_ends"]
+if len(en):
+    g = en.groupby("ends")["end_rotation_excess"]
+    m = g.mean()
+    claim("C7-ends-square", "7.3.4, Fig 7-22",
+          "open ends disturb the end blocks; square welded ends remove the boundary effect",
+          "end-block excess rotation: mean |rotation| of the two end blocks minus that of the "
+          "inner blocks (deg), c = 0.01, dip 10",
+          "; ".join(f"{e}: {ms(x)}" for e, x in g), "square_welded < open",
+          bool("open" in m and "square_welded" in m and m["square_welded"] < m["open"]))
 pd.DataFrame(claims, columns=["claim_id", "thesis_ref", "statement", "metric", "measured",
                               "expected", "pass"]).to_csv(sm.output.claims, index=False)
