@@ -298,6 +298,83 @@ def case_watch_vs_scan():
     return out
 
 
+def case_shear_walls():
+    """controllers.simple_shear and sub_simple_shear on an empty box with one bonded row disc
+    per shear wall: wall paths, side-wall angles, rows moving with their walls, and (sub-simple)
+    force walls carrying the requested force plus their row's force."""
+    out = {}
+    for mode in ("simple", "sub_simple"):
+        O.reset()
+        wm = mat.wall_material(O, 1.0)
+        dm = mat.matrix_material(O, 1.0)
+        O.engines = mat.matrix_engines()
+        O.dt = 0.01
+        dyn = mode == "sub_simple"
+        left = ctl.make_wall(O, (-1, 0, 0), (1, 10, 2), wm, dynamic=False, axis=0)
+        right = ctl.make_wall(O, (21, 0, 0), (1, 10, 2), wm, dynamic=False, axis=0)
+        bot = ctl.make_wall(O, (10, -11, 0), (30, 1, 2), wm, dynamic=dyn, axis=1, mass=2.0)
+        top = ctl.make_wall(O, (10, 11, 0), (30, 1, 2), wm, dynamic=dyn, axis=1, mass=2.0)
+        rt = _disc(10.0, 9.4, 0.5, dm)
+        rb = _disc(10.0, -9.4, 0.5, dm)
+        info = {"walls": {"left": [left, 0, 1.0], "right": [right, 0, -1.0],
+                          "bottom": [bot, 1, 1.0], "top": [top, 1, -1.0]},
+                "height0": 20.0, "width0": 20.0, "x_rel0": 0.0,
+                "rows": {"top_row": [rt], "bottom_row": [rb]}}
+        loading = {"shear_rate": 0.01, "strain_rate": 0.02, "confining_force": 0.05,
+                   "t0": 10, "t1": 60}
+        compose = ctl.sub_simple_shear if dyn else ctl.simple_shear
+        ctrls = compose(info, loading)
+        for c in ctrls:
+            if isinstance(c, ctl.BoundRow):
+                c.setup(O)
+        if dyn:  # a force on the top row, as contacts would put there: the wall must carry it
+            O.forces.setPermF(rt, (0.0, 0.02, 0.0))
+        walls = {n: w[0] for n, w in info["walls"].items()}
+        x0 = {n: O.bodies[i].state.pos[0] for n, i in walls.items()}
+        r0 = {"top": _xy(rt), "bottom": _xy(rb)}
+        w0 = {"top": _xy(top), "bottom": _xy(bot)}
+        by = {c.name: c for c in ctrls}
+        v_exp = {"top": 0.0, "bottom": 0.0}
+        n = 150
+        for k in range(n):
+            for c in ctrls:
+                c.apply(O, k)
+            if dyn:
+                for name in ("top", "bottom"):
+                    fw = by[name]
+                    v_exp[name] += (fw.normal_sign * fw.requested_force(O, k)
+                                    + fw.last_row_force) / 2.0 * O.dt
+            O.step()
+        shift = O.bodies[top].state.pos[0] - O.bodies[bot].state.pos[0]
+        res = {
+            "top_x": O.bodies[top].state.pos[0] - x0["top"],
+            "top_x_target": by["top_shear"].target_position(0.0, n, O.dt),
+            "bottom_x": O.bodies[bot].state.pos[0] - x0["bottom"],
+            "gamma": shift / 20.0,
+            # gamma = 2 shift / height0 at shear_rate, through the thesis's ramp
+            "gamma_expect": loading["shear_rate"] * O.dt * sum(ctl.ramp(k, 10, 60)
+                                                               for k in range(n)),
+            "angles": [by[s].current_angle(O) for s in ("left", "right")],
+            "angle_expect": math.atan(shift / 20.0),
+            "row_disp": {k: (_xy(r) - r0[k]).tolist() for k, r in (("top", rt), ("bottom", rb))},
+            "wall_disp": {k: (_xy(w) - w0[k]).tolist() for k, w in (("top", top), ("bottom", bot))},
+            "dt": O.dt,
+        }
+        if dyn:
+            res.update({
+                "side_x": [O.bodies[left].state.pos[0] - x0["left"],
+                           O.bodies[right].state.pos[0] - x0["right"]],
+                "side_x_target": by["right_extension"].target_position(0.0, n, O.dt),
+                "wall_vy": {k: O.bodies[w].state.vel[1] for k, w in (("top", top),
+                                                                      ("bottom", bot))},
+                "wall_vy_expect": v_exp,
+                "top_row_force": by["top"].last_row_force,
+            })
+        out[mode] = res
+    return out
+
+
+
 def case_walls():
     """DisplacementWall ramp, ForceWall acceleration and force * length, BoundRow bonded and
     soft, RotatingWall angle."""

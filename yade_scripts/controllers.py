@@ -8,7 +8,14 @@ Walls are YADE ``Box`` bodies; a wall's *axis* (0 = x, 1 = y) is its normal dire
   after.
 - :class:`ForceWall` is a dynamic wall that moves only along its normal under the particle
   forces plus an applied force ``F = force + force_per_length * current_length`` (the thesis's
-  ``f * length``), ramped in over ``[0, ramp_steps]``.
+  ``f * length``), ramped in over ``[0, ramp_steps]``; it carries the contact forces of the
+  particle rows bonded to it.
+- :class:`BoundRow` ties boundary particles to a wall; :class:`RotatingWall` turns a side wall
+  about its mid-point with the shear.
+- Compositions: :func:`pure_shear`, :func:`simple_shear`, :func:`sub_simple_shear`.
+
+Note: a DisplacementWall's ``axis`` is the direction it moves in (the top wall of a shear
+scene moves along x, its normal is y).
 """
 
 from __future__ import annotations
@@ -27,7 +34,8 @@ def ramp(step: int, t0: int, t1: int) -> float:
 
 @dataclass
 class DisplacementWall:
-    """Kinematic wall moving along ``axis`` at ``velocity`` (length / time) after a ramp."""
+    """Wall moving along ``axis`` at ``velocity`` (length / time) after a ramp (sets only that
+    velocity component)."""
 
     name: str
     body_id: int
@@ -40,9 +48,12 @@ class DisplacementWall:
         return self.velocity * ramp(step, self.t0, self.t1)
 
     def apply(self, O, step: int) -> None:
-        v = [0.0, 0.0, 0.0]
+        # only this axis' component: a wall can be driven along x while a ForceWall moves it
+        # along y (sub-simple shear); the other components of a kinematic wall stay zero
+        st = O.bodies[self.body_id].state
+        v = st.vel
         v[self.axis] = self.target_velocity(step)
-        O.bodies[self.body_id].state.vel = v
+        st.vel = v
 
     def target_position(self, x0: float, step: int, dt: float) -> float:
         """Exact position the ramp implies after ``step`` steps (for tests)."""
@@ -67,6 +78,8 @@ class ForceWall:
     length_ids: tuple[int, int] | None = None
     length_axis: int = 0
     length_offset: float = 0.0  # subtracted from the centre distance (e.g. 2 wall half widths)
+    row_ids: tuple = ()  # particles bonded to this wall (BoundRow "bonded"): see apply
+    last_row_force: float = 0.0
 
     def requested_force(self, O, step: int) -> float:
         f = self.force
@@ -81,6 +94,13 @@ class ForceWall:
         f = [0.0, 0.0, 0.0]
         # the wall faces +axis (normal_sign = +1) when particles lie on its + side: push it there
         f[self.axis] = self.normal_sign * self.requested_force(O, step)
+        if self.row_ids:
+            # a bonded row cannot move by its own contact forces (its translations are blocked
+            # and driven with the wall): the wall carries them, wall and row move as one body.
+            # They are the forces of the last step (explicit, one step behind).
+            fo = O.forces.f
+            self.last_row_force = sum(fo(int(i))[self.axis] for i in self.row_ids)
+            f[self.axis] += self.last_row_force
         O.forces.setPermF(self.body_id, f)
 
 
@@ -200,8 +220,56 @@ def pure_shear(info: dict, loading: dict) -> list:
     lids = (wl["left"][0], wl["right"][0])
     t0, t1 = loading["t0"], loading["t1"]
     ctrls = [DisplacementWall("left", wl["left"][0], 0, -v, t0, t1),
-             DisplacementWall("right", wl["right"][0], 0, v, t0, t1)]
+             DisplacementWall("right_extension", wl["right"][0], 0, v, t0, t1)]
     for name, sign in (("bottom", 1.0), ("top", -1.0)):
         ctrls.append(ForceWall(name, wl[name][0], 1, sign, 0.0, loading["confining_stress"],
                                t0, lids, 0, 2 * t))
     return ctrls
+
+
+def simple_shear(info: dict, loading: dict) -> list:
+    """Dextral simple shear (thesis ch. 8) composed from the walls above: the top wall moves
+    +x and the bottom wall -x, each at ``shear_rate * height0 / 2`` after the t0..t1 ramp, so
+    the shear strain gamma = 2 shift / height0 grows at ``shear_rate``; the particle rows
+    bonded to them (``info["rows"]`` top_row / bottom_row, optional) move with them; the side
+    walls turn about their mid-points to atan(2 shift / height0). ``info``: ``walls`` (left,
+    right, bottom, top: [body id, axis, face offset, ...]), ``height0`` (distance of the top
+    and bottom inner faces), optional ``x_rel0`` (top minus bottom x at zero shear, default 0).
+    """
+    wl = info["walls"]
+    v = 0.5 * loading["shear_rate"] * info["height0"]
+    t0, t1 = loading["t0"], loading["t1"]
+    top, bottom = wl["top"][0], wl["bottom"][0]
+    ctrls = [DisplacementWall("top_shear", top, 0, v, t0, t1),
+             DisplacementWall("bottom_shear", bottom, 0, -v, t0, t1)]
+    rows = info.get("rows", {})
+    for name, wall in (("top_row", top), ("bottom_row", bottom)):
+        if rows.get(name):
+            ctrls.append(BoundRow(name, wall, rows[name], 1, "bonded"))
+    for side in ("left", "right"):
+        ctrls.append(RotatingWall(side, wl[side][0], top, bottom, info["height0"],
+                                  info.get("x_rel0", 0.0)))
+    return ctrls
+
+
+def sub_simple_shear(info: dict, loading: dict) -> list:
+    """Sub-simple shear (thesis ch. 8): simple shear at ``shear_rate`` plus horizontal
+    extension at ``strain_rate`` (side walls moving apart at ``strain_rate * width0 / 2``
+    each, while they turn), and a constant force ``confining_force`` pushing the top and bottom
+    walls inward (ramped in over t0). The top/bottom walls must be dynamic along y
+    (``make_wall(..., dynamic=True, axis=1)``); their bonded rows' contact forces are carried
+    by the walls (:class:`ForceWall` ``row_ids``)."""
+    wl = info["walls"]
+    shear = simple_shear(info, loading)
+    sides = [c for c in shear if isinstance(c, RotatingWall)]
+    v = 0.5 * loading["strain_rate"] * info["width0"]
+    t0, t1 = loading["t0"], loading["t1"]
+    ext = [DisplacementWall("left_extension", wl["left"][0], 0, -v, t0, t1),
+           DisplacementWall("right_extension", wl["right"][0], 0, v, t0, t1)]
+    rows = info.get("rows", {})
+    force = [ForceWall(name, wl[name][0], 1, sign, loading["confining_force"], 0.0, t0,
+                       row_ids=tuple(rows.get(f"{name}_row", ())))
+             for name, sign in (("bottom", 1.0), ("top", -1.0))]
+    # order: shear and extension velocities first, then the rows (they copy the walls'
+    # velocities) and the turning side walls (they read the shear walls' velocities)
+    return [*[c for c in shear if not isinstance(c, RotatingWall)], *ext, *force, *sides]
