@@ -3,15 +3,19 @@
 One :class:`CouplingBridge` owns the SPH particles (fluid and optional fixed SPH boundary
 particles) and a set of *candidate* YADE body ids. Every ``band_every`` steps it selects the
 *interface band*: the candidates within interaction range (plus a margin) of a fluid particle.
-Only the band is exchanged with YADE. ``step()`` does, with the same dt on both sides
-(coupling interval k = 1):
+Only the band is exchanged with YADE. ``step()`` is one coupling interval of k = ``interval``
+fluid steps dt and one YADE step k dt (k = 1: the same dt on both sides):
 
-1. bulk read of the band's state, ``Subdomain().getStateValuesFromIds(ids)`` (pos, vel, ...);
-2. numba: band positions/velocities into the SPH arrays, neighbour update, SPH passes of
-   ``sph_plugin.equations`` and the fluid-solid forces;
-3. hand-back: ``O.forces.setPermF(id, F)`` for every band body (cached bound method), so that
-   NewtonIntegrator applies them in the next ``O.step()``;
-4. the fluid is advanced (kick-drift, below) and YADE advances with ``O.step()``.
+1. bulk read of the band's state, ``Subdomain().getStateValuesFromIds(ids)`` (pos, vel, ...),
+   unpacked into a preallocated float64 buffer by ``struct.pack_into`` (2.3x cheaper than
+   numpy's list conversion, measured);
+2. k fluid sub-steps, each: numba neighbour update, SPH passes of ``sph_plugin.equations``,
+   the fluid-solid forces (accumulated), fluid leapfrog; with k > 1 the band bodies move
+   kinematically between sub-steps (x += dt v, v held at the value read);
+3. hand-back: ``O.forces.setPermF(id, F_mean)`` for every band body (cached bound method), the
+   fluid-solid force averaged over the k sub-steps, so that NewtonIntegrator applies it in the
+   next ``O.step()``;
+4. YADE advances with ``O.step()`` (``O.dt`` = k dt, set by the bridge).
 
 Coupling types:
 
@@ -33,6 +37,17 @@ inside a coupled run so that the fluid and the solids see one consistent scheme 
 per step. Every pair force is antisymmetric and applied once on each side, so the total
 momentum of fluid + band changes only by external forces (tested to round-off).
 
+Multi-rate (coupling interval k > 1, for scenes where the fluid needs the smaller step, as the
+viscous-limited ch. 6.3 block): the fluid sub-cycles k leapfrog steps dt while the band bodies
+move with the velocity read at the start of the interval (their YADE leapfrog velocity
+v_{n-1/2}: first-order extrapolation, the path differs from YADE's by k^2 dt^2 |F|/m); the
+force on body b is summed over the sub-steps, S_b = sum_j F_b,j, and handed back once as
+F_b = S_b / k; YADE then advances one step of k dt. The impulse given to the solids,
+k dt F_b = dt S_b, equals minus the impulse the fluid took from them, dt sum_j (-F_b,j), to
+round-off (tested): Newton's third law holds over each interval. YADE's step k dt must be
+stable for the DEM side (its contacts); the caller chooses k. The cost per fluid step of the
+exchange, the hand-back and the YADE step falls as 1/k; the error is first order in k dt.
+
 Units: in 2D the SPH masses and forces are per unit depth; ``depth`` [m] converts them for the
 3D YADE bodies (F_yade = depth x F_sph). The SPH plane is YADE's x-y plane.
 
@@ -44,6 +59,7 @@ objects); band refreshes rebuild the id list.
 from __future__ import annotations
 
 import math
+import struct
 import time
 from collections import deque
 
@@ -227,9 +243,11 @@ def _dem_contacts(kind, xf, vf, mf, rs, xb, vb, rb, m_band, kn, gn, periodic, bo
 
 
 @nb.njit(cache=True)
-def _kick_drift(kind, x, v, rho, acc, drho, xdot, dt, continuity, lo, box, periodic):
+def _kick_drift(kind, x, v, rho, acc, drho, xdot, dt, continuity, lo, box, periodic,
+                drift_virtual=False):
     """Leapfrog for fluid rows (v += dt a; x += dt (v + xsph); rho += dt drho); boundary rows
-    move kinematically x += dt v; virtual rows are left (YADE moves them)."""
+    move kinematically x += dt v; virtual rows are left (YADE moves them) unless
+    ``drift_virtual`` (sub-steps of a coupling interval k > 1: x += dt v, v held)."""
     n, dim = x.shape
     for i in range(n):
         if kind[i] == FLUID:
@@ -239,7 +257,7 @@ def _kick_drift(kind, x, v, rho, acc, drho, xdot, dt, continuity, lo, box, perio
                 x[i, d] += dt * (xdot[i, d] - vold + v[i, d])
             if continuity:
                 rho[i] += dt * drho[i]
-        elif kind[i] != VIRTUAL:
+        elif kind[i] != VIRTUAL or drift_virtual:
             for d in range(dim):
                 x[i, d] += dt * v[i, d]
         for d in range(dim):
@@ -247,6 +265,38 @@ def _kick_drift(kind, x, v, rho, acc, drho, xdot, dt, continuity, lo, box, perio
                 s = x[i, d] - lo[d]
                 if s < 0.0 or s >= box[d]:
                     x[i, d] = lo[d] + s - box[d] * math.floor(s / box[d])
+
+
+@nb.njit(cache=True)
+def _drift_rows(x, v, m_rows, dt, lo, box, periodic):
+    """x += dt v for the first m_rows rows (DEM-type band bodies between sub-steps) [m]."""
+    dim = x.shape[1]
+    for k in range(m_rows):
+        for d in range(dim):
+            xd = x[k, d] + dt * v[k, d]
+            if periodic[d]:
+                s = xd - lo[d]
+                if s < 0.0 or s >= box[d]:
+                    xd = lo[d] + s - box[d] * math.floor(s / box[d])
+            x[k, d] = xd
+
+
+@nb.njit(cache=True)
+def _accumulate(fsum, fout, m_band, first):
+    """fsum = fout (first sub-step) or fsum += fout, over the first m_band rows [N]."""
+    for k in range(m_band):
+        for d in range(3):
+            if first:
+                fsum[k, d] = fout[k, d]
+            else:
+                fsum[k, d] += fout[k, d]
+
+
+@nb.njit(cache=True)
+def _scale_rows(src, m_rows, factor, dst):
+    for k in range(m_rows):
+        for d in range(3):
+            dst[k, d] = src[k, d] * factor
 
 
 @nb.njit(cache=True)
@@ -279,8 +329,17 @@ def _abs_force_sum(fout, m_band):
 
 
 # ---------------------------------------------------------------------------- the bridge
+def check_interval(interval) -> int:
+    """The coupling interval k (fluid steps per YADE step) as an int; ValueError unless it is an
+    integer >= 1."""
+    if isinstance(interval, bool) or not isinstance(interval, (int, np.integer)) or interval < 1:
+        raise ValueError(f"coupling interval must be an integer >= 1 (fluid sub-steps per YADE "
+                         f"step), got {interval!r}")
+    return int(interval)
+
+
 class CouplingBridge:
-    """Couple an SPH fluid (numba) to YADE bodies, same dt on both sides.
+    """Couple an SPH fluid (numba) to YADE bodies: k fluid steps dt per YADE step k dt.
 
     Args:
         yade_O: YADE's ``O`` (Omega) object of the scene (engines ForceResetter -> collider ->
@@ -288,8 +347,11 @@ class CouplingBridge:
         state: the SPH particles: FLUID and optionally BOUNDARY (fixed SPH walls); no VIRTUAL.
         config: SPHConfig of the fluid (domain, kernel, EOS, viscosity, ...).
         candidate_ids: YADE body ids (spheres) that may couple; the band is chosen among them.
+            They are checked here and must not be erased while the bridge runs.
         coupling: "sph" (SPH-type) or "dem" (DEM-type).
-        dt: step [s] for both sides; None = ``timestep.estimate_dt`` with ``flow_speed``.
+        dt: fluid step [s]; None = ``timestep.estimate_dt`` with ``flow_speed``.
+        interval: coupling interval k (integer >= 1): fluid sub-steps per exchange; YADE's
+            step is k dt (``O.dt`` is set here). 1 = the same dt on both sides.
         band_every: refresh the interface band every this many steps.
         band_margin: extra distance [m] a body may travel between refreshes (default: half
             the kernel support).
@@ -308,9 +370,11 @@ class CouplingBridge:
                  band_margin: float | None = None, depth: float = 1.0,
                  virtual_volume: float | None = None, virtual_mu: float | None = None,
                  dem_stiffness: float | None = None, dem_damping: float = 0.0,
-                 sph_radius: float | None = None, flow_speed: float = 0.0):
+                 sph_radius: float | None = None, flow_speed: float = 0.0,
+                 interval: int = 1):
         from yade import Subdomain  # imported here: a DEM-only scene never loads this module
 
+        self.interval = check_interval(interval)
         if coupling not in COUPLING_TYPES:
             raise ValueError(f"coupling must be one of {COUPLING_TYPES}")
         if np.any(state.kind == VIRTUAL):
@@ -380,7 +444,11 @@ class CouplingBridge:
                              dim, dim))
         self.wall_acc = np.zeros((cap, dim))
         self.fout = np.zeros((max(nc, 1), 3))
+        self.fsum = np.zeros((max(nc, 1), 3))  # sum of fout over the sub-steps [N]
+        self.fmean = np.zeros((max(nc, 1), 3))  # force handed back: fsum / k [N]
         self.vals = np.zeros(13 * max(nc, 1))
+        self._pack_band = struct.Struct("0d").pack_into
+        self._pack_cand = struct.Struct(f"{13 * nc}d").pack_into
         self._fsum = np.zeros(3)
         # DEM-type arrays of the band bodies
         self.xb = np.zeros((max(nc, 1), dim))
@@ -419,10 +487,12 @@ class CouplingBridge:
             nu = float((state.mu[fluid] / state.rho[fluid]).max())
             dt, _ = estimate_dt(cfg.h, cfg.c0, flow_speed, nu, self.body[:dim], cfg.timestep)
         self.dt = float(dt)
-        yade_O.dt = self.dt
+        self.dt_dem = self.dt * self.interval
+        yade_O.dt = self.dt_dem
         self.band_ids: list[int] = []
         self.m_band = 0
-        self.step_count = 0
+        self.step_count = 0  # coupling intervals (= YADE steps)
+        self.fluid_steps = 0
         self.time = 0.0
         self.timers = dict.fromkeys(PHASES, 0.0)
         self.timed_steps = 0
@@ -452,12 +522,12 @@ class CouplingBridge:
         """Select the candidates within interaction range + margin of a fluid particle; clear
         the permanent force of bodies that leave the band."""
         nc = len(self.candidate_ids)
-        bodies = self.O.bodies
-        for i in self.candidate_ids:  # an erased id would abort YADE in the bulk read
-            if bodies[i] is None:
-                raise RuntimeError(f"coupled body {i} was erased")
+        # the candidate ids are validated once, in the constructor: erasing a coupled body while
+        # the bridge runs is not supported (the bulk read would abort YADE). A per-refresh check
+        # of every id from Python cost ~0.15 ms (0.5 us per O.bodies[i], measured), as much as
+        # the refresh itself, and could not protect the per-step band read anyway.
         if nc:
-            self._cvals[: 13 * nc] = self._get(self.candidate_ids)
+            self._pack_cand(self._cvals, 0, *self._get(self.candidate_ids))
             _load_band(self._cvals, nc, 0, self.lo, self.box, self.periodic, self._xc,
                        self.xb)  # xb used as scratch velocity here
         xf = self._xf
@@ -469,38 +539,68 @@ class CouplingBridge:
                    self._cmask)
         new = [self.candidate_ids[c] for c in np.flatnonzero(self._cmask[:nc])]
         if new != self.band_ids:
-            keep = set(new)
-            for i in self.band_ids:
-                if i not in keep:
-                    self._set_perm_f(i, (0.0, 0.0, 0.0))
-            self.band_ids = new
-            self.m_band = len(new)
-            pos = {b: k for k, b in enumerate(self.candidate_ids)}
-            idx = np.array([pos[b] for b in new], dtype=np.int64)
-            self.rb[: self.m_band] = self.cand_radius[idx]
-            if self.coupling == "sph":
-                r0 = self.n_own
-                s = self.state
-                s.rho[r0:r0 + self.m_band] = self.cfg.rho0
-                s.m[r0:r0 + self.m_band] = self.cfg.rho0 * self.virtual_volume
-                self.volume[r0:r0 + self.m_band] = self.virtual_volume
-                self.nlist._built = False  # new rows: force a cell rebuild
-            self._set_views(self.m_band)
+            self._apply_band(new)
+
+    def set_band(self, ids) -> None:
+        """Set the band to ``ids`` (candidate ids in candidate order), e.g. the band saved with a
+        checkpoint, so that a resumed run continues with the same virtual rows in the same order
+        as the uninterrupted one."""
+        ids = [int(i) for i in ids]
+        pos = {b: k for k, b in enumerate(self.candidate_ids)}
+        if any(i not in pos for i in ids) or [pos[i] for i in ids] != sorted(pos[i] for i in ids):
+            raise ValueError("band ids must be candidate ids in candidate order")
+        if ids != self.band_ids:
+            self._apply_band(ids)
+
+    def _apply_band(self, new) -> None:
+        """Make ``new`` the band: clear the permanent force of bodies that leave it, reset the
+        virtual rows (SPH-type)."""
+        keep = set(new)
+        for i in self.band_ids:
+            if i not in keep:
+                self._set_perm_f(i, (0.0, 0.0, 0.0))
+        self.band_ids = new
+        self.m_band = len(new)
+        self._pack_band = struct.Struct(f"{13 * self.m_band}d").pack_into
+        pos = {b: k for k, b in enumerate(self.candidate_ids)}
+        idx = np.array([pos[b] for b in new], dtype=np.int64)
+        self.rb[: self.m_band] = self.cand_radius[idx]
+        if self.coupling == "sph":
+            r0 = self.n_own
+            s = self.state
+            s.rho[r0:r0 + self.m_band] = self.cfg.rho0
+            s.m[r0:r0 + self.m_band] = self.cfg.rho0 * self.virtual_volume
+            self.volume[r0:r0 + self.m_band] = self.virtual_volume
+            self.nlist._built = False  # new rows: force a cell rebuild
+        self._set_views(self.m_band)
 
     # ------------------------------------------------------------------ one coupled step
-    def evaluate(self) -> None:
-        """Read the band from YADE and compute all SPH rates and the band forces (``fout``)."""
+    def read_band(self) -> None:
+        """State exchange: bulk read of the band from YADE into the SPH rows (SPH-type) or the
+        band arrays xb, vb (DEM-type)."""
         t0 = time.perf_counter()
         mb = self.m_band
         if mb:
-            self.vals[: 13 * mb] = self._get(self.band_ids)
-        t1 = time.perf_counter()
-        a, cfg, nl = self._v, self.cfg, self.nlist
+            self._pack_band(self.vals, 0, *self._get(self.band_ids))
         if self.coupling == "sph":
+            a = self._v
             _load_band(self.vals, mb, self.n_own, self.lo, self.box, self.periodic, a["x"],
                        a["v"])
         else:
             _load_band(self.vals, mb, 0, self.lo, self.box, self.periodic, self.xb, self.vb)
+        self.timers["exchange"] += time.perf_counter() - t0
+
+    def evaluate(self) -> None:
+        """Read the band from YADE and compute all SPH rates and the band forces (``fout``)."""
+        self.read_band()
+        self.rates()
+
+    def rates(self) -> None:
+        """SPH rates of the current arrays (band as last read or drifted) and the band forces
+        ``fout`` [N]."""
+        t1 = time.perf_counter()
+        mb = self.m_band
+        a, cfg, nl = self._v, self.cfg, self.nlist
         nl.update(a["x"])
         if self._summation:
             eq.summation_density(a["kind"], a["m"], nl.nbr, nl.nw, nl.nn, self.w0, a["rho"])
@@ -530,37 +630,51 @@ class CouplingBridge:
                           self.rb, mb, self.kn, self.gn, self.periodic, self.box, self.lo,
                           self._binv, self._bncell, self._bcell_of, self._bcell_start,
                           self._border, self.depth, a["acc"], self.fout)
-        t2 = time.perf_counter()
-        self.timers["exchange"] += t1 - t0
-        self.timers["sph"] += t2 - t1
+        self.timers["sph"] += time.perf_counter() - t1
+
+    def advance_fluid(self) -> None:
+        """Read the band, then k fluid sub-steps (rates, force sum, leapfrog; band bodies
+        drift between sub-steps when k > 1); leaves the force to hand back in ``fmean``."""
+        self.read_band()
+        k = self.interval
+        mb = self.m_band
+        sub = k > 1
+        for j in range(k):
+            self.rates()
+            t1 = time.perf_counter()
+            _accumulate(self.fsum, self.fout, mb, j == 0)
+            a = self._v
+            _kick_drift(a["kind"], a["x"], a["v"], a["rho"], a["acc"], a["drho"], a["xdot"],
+                        self.dt, not self._summation, self.lo, self.box, self.periodic, sub)
+            if sub and self.coupling == "dem":
+                _drift_rows(self.xb, self.vb, mb, self.dt, self.lo, self.box, self.periodic)
+            self.timers["sph"] += time.perf_counter() - t1
+        _scale_rows(self.fsum, mb, 1.0 / k, self.fmean)
+        self.fluid_steps += k
 
     def step(self) -> None:
-        """One coupled step: band refresh (every band_every), read, forces, hand-back, fluid
-        leapfrog, ``O.step()``."""
+        """One coupling interval: band refresh (every band_every intervals), read, k fluid
+        sub-steps, hand-back of the mean force, ``O.step()`` of k dt."""
         tb = time.perf_counter()
         if self.step_count % self.band_every == 0:
             self.refresh_band()
         self.timers["band"] += time.perf_counter() - tb
-        self.evaluate()
+        self.advance_fluid()
         t0 = time.perf_counter()
         if self.m_band:
-            deque(map(self._set_perm_f, self.band_ids, self.fout[: self.m_band].tolist()), 0)
-        t1 = time.perf_counter()
-        a = self._v
-        _kick_drift(a["kind"], a["x"], a["v"], a["rho"], a["acc"], a["drho"], a["xdot"],
-                    self.dt, not self._summation, self.lo, self.box, self.periodic)
+            deque(map(self._set_perm_f, self.band_ids, self.fmean[: self.m_band].tolist()), 0)
         t2 = time.perf_counter()
         self.O.step()
         t3 = time.perf_counter()
-        self.timers["handback"] += t1 - t0
-        self.timers["sph"] += t2 - t1
+        self.timers["handback"] += t2 - t0
         self.timers["yade"] += t3 - t2
         self.timed_steps += 1
         self.step_count += 1
-        self.time += self.dt
+        self.time += self.dt_dem
 
     def run(self, n_steps: int, callback=None, every: int = 1) -> None:
-        """n_steps coupled steps; ``callback(bridge)`` after every ``every`` steps."""
+        """n_steps coupling intervals (k fluid steps each); ``callback(bridge)`` after every
+        ``every`` intervals."""
         for k in range(n_steps):
             self.step()
             if callback is not None and (k + 1) % every == 0:
@@ -573,8 +687,9 @@ class CouplingBridge:
 
     # ------------------------------------------------------------------ diagnostics
     def band_forces(self) -> np.ndarray:
-        """Forces [N] handed to YADE in the last step, (M, 3), in the order of ``band_ids``."""
-        return self.fout[: self.m_band].copy()
+        """Forces [N] handed to YADE in the last step (mean over its sub-steps), (M, 3), in the
+        order of ``band_ids``."""
+        return self.fmean[: self.m_band].copy()
 
     def coupling_residual(self) -> np.ndarray:
         """Sum of all pair forces of the last evaluation [N], length 3: fluid-fluid,
@@ -604,8 +719,9 @@ class CouplingBridge:
         return np.flatnonzero(self.state.kind[: self.n_own] == FLUID)
 
     def cost_split(self) -> dict[str, float]:
-        """Mean wall time per coupled step [ms] of each phase (band, exchange, sph, handback,
-        yade) since the last ``reset_timers()``."""
+        """Mean wall time per coupling interval [ms] of each phase (band, exchange, sph,
+        handback, yade) since the last ``reset_timers()``; with k > 1 the interval holds k
+        fluid steps."""
         n = max(self.timed_steps, 1)
         return {k: 1e3 * v / n for k, v in self.timers.items()}
 

@@ -5,8 +5,10 @@
 mu = 10 Pa s, c0 = 1 m/s):
 
 * ``momentum`` - periodic fluid box with free DEM spheres moving through it (SPH- or DEM-type,
-  optional gravity on both): per-step residual of all pair forces and the change of the total
-  momentum fluid + DEM against the impulse of the external forces.
+  optional gravity on both, coupling interval k = ``interval``): per-evaluation residual of all
+  pair forces; per coupling interval the impulse handed to the solids (k dt x mean force) plus
+  the impulse the fluid took from them (momentum change of the fluid minus its body-force
+  impulse); and the change of the total momentum fluid + DEM against the external impulse.
 * ``piston`` - fluid column, periodic in x, between a fixed bottom and a DEM piston of three
   rows (SPH-type) moved down at constant velocity by 1 % of the height and then held: the
   pressure on the piston (force / width) against the Tait pressure of the measured density.
@@ -88,7 +90,7 @@ def _rows(O, utils, nx, ys, vel=(0.0, 0.0, 0.0)):
     return ids
 
 
-def momentum(coupling="sph", gravity=0.0, steps=200):
+def momentum(coupling="sph", gravity=0.0, steps=200, interval=1):
     yade, O, utils = _yade()
     from yade.wrapper import FrictMat
 
@@ -116,7 +118,7 @@ def momentum(coupling="sph", gravity=0.0, steps=200):
         ids.append(O.bodies.append(b))
     kw = {"dem_stiffness": 1e3, "dem_damping": 0.2} if coupling == "dem" else {}
     br = CouplingBridge(O, fluid, cfg, ids, coupling=coupling, depth=DX, band_every=5,
-                        flow_speed=0.05, **kw)
+                        flow_speed=0.05, interval=int(interval), **kw)
     masses = np.array([O.bodies[i].state.mass for i in ids])
 
     def total_p():
@@ -129,22 +131,42 @@ def momentum(coupling="sph", gravity=0.0, steps=200):
     m_fluid = br.depth * br.state.m[br.fluid_indices()].sum()
     worst_res = 0.0
     coupling_f = 0.0
-    for _ in range(steps):
-        br.step()
+    worst_imp = 0.0
+    rates = br.rates
+
+    def checked_rates():  # residual of every sub-step's evaluation
+        nonlocal worst_res, coupling_f
+        rates()
         res = np.abs(br.coupling_residual()).max()
         a = br._v
         scale = br.depth * float(np.abs(a["m"][:, None] * a["acc"]).sum()) + \
             br.coupling_force_scale()
         worst_res = max(worst_res, res / scale)
         coupling_f = max(coupling_f, br.coupling_force_scale())
+
+    br.rates = checked_rates
+    body_imp = np.zeros(3)
+    body_imp[1] = -g * m_fluid * br.dt_dem  # gravity impulse on the fluid per interval
+    for _ in range(steps):
+        pf0 = br.fluid_momentum()
+        br.step()
+        to_solids = br.dt_dem * br.fmean[: br.m_band].sum(axis=0)
+        from_solids = br.fluid_momentum() - pf0 - body_imp
+        # round-off scale: the impulses compared plus the fluid momentum the difference is
+        # taken from (sum of |m v| over the fluid)
+        fl = br.fluid_indices()
+        scale = br.dt_dem * float(np.abs(br.fmean[: br.m_band]).sum()) + br.depth * float(
+            np.abs(br.state.m[fl, None] * br.state.v[fl]).sum())
+        worst_imp = max(worst_imp, float(np.abs(to_solids + from_solids).max()) / scale)
     p1 = total_p()
-    t = steps * br.dt
+    t = steps * br.dt_dem
     impulse = np.array([0.0, -g * (masses.sum() + m_fluid) * t, 0.0])
     p_scale = float(np.abs(masses[:, None] * np.array(
         [O.bodies[i].state.vel for i in ids])).sum()) + float(np.abs(br.fluid_momentum()).sum())
     return {
-        "coupling": coupling, "gravity": g, "steps": steps, "band": br.m_band,
-        "max_rel_residual": worst_res, "max_coupling_force": coupling_f,
+        "coupling": coupling, "gravity": g, "steps": steps, "interval": br.interval,
+        "band": br.m_band, "max_rel_residual": worst_res, "max_coupling_force": coupling_f,
+        "max_rel_impulse_imbalance": worst_imp,
         "dp_minus_impulse": (p1 - p0 - impulse).tolist(), "impulse": impulse.tolist(),
         "momentum_scale": p_scale,
         "rel_momentum_error": float(np.abs(p1 - p0 - impulse).max() / p_scale),
@@ -211,7 +233,7 @@ def piston(nx=12, ny=16, strain=0.01, v_piston=0.02, hold_factor=6.0):
         br.step()
         if k_top is None:
             k_top = np.array([k for k, b in enumerate(br.band_ids) if b in top_set])
-        fy = br.fout[k_top, 1].sum() / br.depth  # force on the piston per unit depth [N/m]
+        fy = br.fmean[k_top, 1].sum() / br.depth  # force on the piston per unit depth [N/m]
         rho = float(br.state.rho[f].mean())
         p_mech.append(fy / L)
         rho_m.append(rho)

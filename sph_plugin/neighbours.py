@@ -118,7 +118,8 @@ def bin_particles(x, lo, inv_cell, ncell, periodic, cell_of, cell_start, order):
 
 @nb.njit(parallel=True, cache=True)
 def build_candidates(x, cell_of, cell_start, order, ncell, periodic, box, radius, cand, ncand):
-    """Verlet candidate rows: every j within ``radius`` [m] (support + skin) of i.
+    """Verlet candidate rows: every j within ``radius`` [m] (support + skin) of i, in
+    ascending j.
 
     Scans the 3^d cells around the cell of i. In periodic directions the image shift is taken
     from the cell wrap, which avoids a division per candidate. Returns the largest row length;
@@ -181,6 +182,18 @@ def build_candidates(x, cell_of, cell_start, order, ncell, periodic, box, radius
                                 cand[i, cnt] = j
                             cnt += 1
         ncand[i] = cnt
+        # rows in ascending j: every later sum over a row then runs in an order that does not
+        # depend on when (from which positions) the list was built, so a run rebuilt from a
+        # checkpoint adds in the same order as the uninterrupted run (bit-identical resume).
+        # Insertion sort in place: rows are short (~30-50) and builds rare.
+        m = min(cnt, maxn)
+        for a in range(1, m):
+            key = cand[i, a]
+            b = a - 1
+            while b >= 0 and cand[i, b] > key:
+                cand[i, b + 1] = cand[i, b]
+                b -= 1
+            cand[i, b + 1] = key
     largest = 0
     for i in range(n):
         if ncand[i] > largest:

@@ -3,6 +3,7 @@ stress in the block, and the quick/paper grids stay limited by the viscous time 
 
 from __future__ import annotations
 
+import pytest
 import specs
 import yaml
 from conftest import ROOT
@@ -31,3 +32,27 @@ def test_grids_stay_viscous_limited():
         for variant in scene["variants"]:
             p = specs.sph_pure_shear_plan(_spec(variant, preset))
             assert p["dt_criterion"] == "viscous", (preset, variant)
+
+
+def test_coupling_interval_plan_and_validation():
+    s = _spec("mu1000_s100")
+    p1 = specs.sph_pure_shear_plan(s)
+    assert p1["interval"] == 1 and p1["fluid_steps"] == p1["steps"]
+    s["fluid"]["coupling_interval"] = 4
+    p4 = specs.sph_pure_shear_plan(s)
+    # same fluid step; YADE steps 4 dt; enough intervals to reach t_end
+    assert p4["dt"] == p1["dt"] and p4["dt_dem"] == 4 * p1["dt"]
+    assert p4["steps"] == -(-p1["steps"] // 4) and p4["fluid_steps"] == 4 * p4["steps"]
+    assert p4["steps"] * p4["dt_dem"] >= p4["t_end"]
+    for bad in (0, 1.5):
+        s["fluid"]["coupling_interval"] = bad
+        with pytest.raises(specs.ConfigError, match="fluid.coupling_interval"):
+            specs.sph_pure_shear_plan(s)
+
+
+def test_coupling_interval_schema_error_names_key():
+    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    config["scenes"]["ch6_pure_shear"]["base"]["fluid"]["coupling_interval"] = 0
+    with pytest.raises(specs.ConfigError, match="fluid.coupling_interval = 0") as e:
+        specs.validate_config(config)  # the schema names the key and the allowed range
+    assert ">= 1" in str(e.value)

@@ -79,8 +79,7 @@ def test_coupled_scene_runs_and_measures_viscosity(tmp_path):
 
 def test_stepper_checkpoints_and_resume(tmp_path):
     """A run killed after a checkpoint (YADE file + sidecar + the stepper's npz) resumes to the
-    same time series as the uninterrupted run with the same checkpoints (which reloads at each
-    one, as the runner does for every scene)."""
+    same time series as the uninterrupted run, with or without checkpoints (bit-identical)."""
     spec = smoke_spec(**{"run.checkpoint_every": 100})
     r = run(spec, tmp_path / "c")
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
@@ -88,10 +87,11 @@ def test_stepper_checkpoints_and_resume(tmp_path):
     plain = run(smoke_spec(), tmp_path / "p")
     assert plain.returncode == 0
     b = pd.read_csv(tmp_path / "p" / "timeseries.csv")
-    # against a run without checkpoints the reload changes the arithmetic (measured: wall
-    # forces differ by up to 1.2 % relative at the end of the smoke run); the guarantee is
-    # resumed == uninterrupted-with-checkpoints (below)
-    pd.testing.assert_frame_equal(a, b, rtol=3e-2, atol=1e-6)
+    # the reload at each checkpoint does not change the arithmetic: the stepper restores the
+    # band, the virtual particles keep the lattice volume, and the neighbour rows are sorted by
+    # index, so sums run in the same order (before: wall forces 1.2 % off from the virtual
+    # volume taken from the reloaded fluid density; without the sorted rows: 5e-15)
+    pd.testing.assert_frame_equal(a, b, check_exact=True)
     out = tmp_path / "k"
     out.mkdir()
     (out / "spec.json").write_text(json.dumps(spec))
@@ -109,7 +109,7 @@ def test_stepper_checkpoints_and_resume(tmp_path):
     assert r.returncode == 0
     if killed:
         assert "resuming from" in r.stdout
-    pd.testing.assert_frame_equal(pd.read_csv(out / "timeseries.csv"), a)
+    pd.testing.assert_frame_equal(pd.read_csv(out / "timeseries.csv"), a, check_exact=True)
 
 
 def test_refused_up_front_with_estimated_steps(tmp_path):

@@ -22,15 +22,30 @@ def run_case(name: str, **kw) -> dict:
     return json.loads(line[7:])
 
 
-@pytest.mark.parametrize("coupling", ["sph", "dem"])
-@pytest.mark.parametrize("gravity", [0.0, 1.0])
-def test_momentum_exchange_equal_and_opposite(coupling, gravity):
-    r = run_case("momentum", coupling=coupling, gravity=gravity, steps=200)
-    assert r["band"] == 4 and r["max_coupling_force"] > 0.0
-    # sum of all pair forces (fluid->solid + solid->fluid + fluid-fluid) vs sum of |forces|
+@pytest.mark.parametrize(("coupling", "gravity", "interval"), [
+    ("sph", 0.0, 1), ("sph", 1.0, 1), ("dem", 0.0, 1), ("dem", 1.0, 1),
+    ("sph", 1.0, 3), ("dem", 1.0, 3),  # multi-rate: 3 fluid sub-steps per YADE step
+])
+def test_momentum_exchange_equal_and_opposite(coupling, gravity, interval):
+    r = run_case("momentum", coupling=coupling, gravity=gravity, steps=200, interval=interval)
+    assert r["band"] == 4 and r["max_coupling_force"] > 0.0 and r["interval"] == interval
+    # sum of all pair forces (fluid->solid + solid->fluid + fluid-fluid) vs sum of |forces|,
+    # every sub-step
     assert r["max_rel_residual"] < 1e-13
+    # per coupling interval: impulse to the solids (k dt x mean force) = minus the impulse the
+    # fluid took from them (measured <= 1e-15 relative)
+    assert r["max_rel_impulse_imbalance"] < 1e-13
     # fluid + DEM momentum changes only by the external (gravity) impulse
     assert r["rel_momentum_error"] < 1e-12
+
+
+@pytest.mark.parametrize("bad", [0, -1, 2.5, True, "2"])
+def test_coupling_interval_validated(bad):
+    from sph_plugin.coupling import check_interval
+
+    with pytest.raises(ValueError, match="coupling interval must be an integer >= 1"):
+        check_interval(bad)
+    assert check_interval(4) == 4
 
 
 def test_piston_pressure_matches_tait():

@@ -77,6 +77,12 @@ def required_keys(family: str) -> dict:
     return REQUIRED_BY_FAMILY.get(family, REQUIRED)
 
 
+# largest YADE step of the ch. 6.3 boundary particles, in units of rho h^2 / mu: YADE integrates
+# their viscous coupling to the fluid explicitly with k dt (multi-rate). Measured on the quick
+# block (dt = 0.125 rho h^2/mu): k dt = 0.25 and 0.5 ran, 0.75 and 1.0 diverged within 100 steps.
+DT_DEM_MAX_VISCOUS = 0.5
+
+
 def sph_pure_shear_plan(spec: dict) -> dict:
     """Physical parameters, time step and step count of a chapter-6.3 pure-shear run (SI).
 
@@ -96,6 +102,9 @@ def sph_pure_shear_plan(spec: dict) -> dict:
     dt = dt_factor x min(CFL 0.25 h/(c0 + u), viscous 0.125 h^2 rho/mu): the limits of
     sph_plugin.timestep (Morris 1997), checked against it by the family. Steps: the ramp
     costs half its length, then final_strain of eps_xx - eps_yy at 2 rate_yy.
+    Coupling interval k = ``fluid.coupling_interval`` (default 1; integer >= 1, ConfigError
+    otherwise): k fluid steps dt per YADE step k dt. ``steps`` counts YADE steps (= the
+    runner's run.steps, coupling intervals), ``fluid_steps`` = k x steps the fluid steps.
     """
     b, f, ld = spec["block"], spec["fluid"], spec["loading"]
     width = float(b["width"])
@@ -119,12 +128,18 @@ def sph_pure_shear_plan(spec: dict) -> dict:
     crit = min(lim, key=lim.get)
     dt = f["dt_factor"] * lim[crit]
     t_end = (ld["final_strain"] + 0.5 * ld["ramp_strain"]) / (2.0 * rate_yy)
+    k = f.get("coupling_interval", 1)
+    if isinstance(k, bool) or not isinstance(k, int) or k < 1:
+        raise ConfigError(f"fluid.coupling_interval = {k!r}: must be an integer >= 1 (fluid "
+                          "sub-steps per YADE step)")
+    steps = int(math.ceil(t_end / (k * dt)))
     return {
         "dx": dx, "dy": dy, "width": width, "height": height, "h": h, "rho": rho,
         "scaling": scaling, "reynolds": rho * rate_yy * width * height / mu, "c0": c0,
         "bulk_modulus": bulk, "rate_yy": rate_yy, "flow_speed": u, "dt": dt,
         "dt_criterion": crit, "dt_limits": lim, "t_end": t_end,
-        "steps": int(math.ceil(t_end / dt)),
+        "interval": k, "dt_dem": k * dt, "dt_dem_max": DT_DEM_MAX_VISCOUS * h * h * rho / mu,
+        "steps": steps, "fluid_steps": k * steps,
         "ramp_steps": int(math.ceil(ld["ramp_strain"] / (2.0 * rate_yy) / dt)),
     }
 

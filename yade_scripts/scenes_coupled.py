@@ -13,7 +13,10 @@ SPH code (the imports are inside the functions that build the coupled scene).
   particles of different boundaries do not interact).
 * SPH-type coupling (``sph_plugin.coupling.CouplingBridge``): every boundary particle near the
   fluid is a virtual SPH particle (density, pressure and viscous sums) and receives the SPH
-  force, which YADE's NewtonIntegrator applies (``setPermF``), same dt on both sides.
+  force, which YADE's NewtonIntegrator applies (``setPermF``). Coupling interval k =
+  ``fluid.coupling_interval`` (default 1: the same dt on both sides): the fluid sub-cycles k
+  steps dt per YADE step k dt, the group bodies drift with their velocity between sub-steps,
+  the mean fluid force of the interval is handed back once and drives the wall control.
 * Boundary particles slide freely along their wall (tangential motion by the SPH forces, in
   YADE). Normal to the wall they move with their wall (each group is a rigid "soft-bonded
   wall" row: the normal force handed to YADE is m_i x the group's normal acceleration). This
@@ -105,12 +108,21 @@ def build_sph_pure_shear(spec, O, packing) -> dict:
 
     plan = sph_pure_shear_plan(spec)
     b = spec["block"]
-    if plan["steps"] > spec["run"]["max_steps"]:
+    if plan["fluid_steps"] > spec["run"]["max_steps"]:
         raise CoupledRefused(
-            f"refused: the plan needs {plan['steps']} steps (dt = {plan['dt']:.3g} s limited by "
+            f"refused: the plan needs {plan['fluid_steps']} fluid steps (dt = {plan['dt']:.3g} s "
+            "limited by "
             f"the {plan['dt_criterion']} criterion, t_end = {plan['t_end']:.3g} s, rho = "
             f"{plan['rho']:.3g} kg/m^3, Re = {plan['reynolds']:.2g}) > run.max_steps = "
             f"{spec['run']['max_steps']}; use density scaling (fluid.reynolds)")
+    if plan["dt_dem"] > plan["dt_dem_max"] * (1.0 + 1e-9):
+        k_max = int(plan["dt_dem_max"] / plan["dt"] * (1.0 + 1e-9))
+        raise CoupledRefused(
+            f"refused: fluid.coupling_interval = {plan['interval']}: the YADE step k dt = "
+            f"{plan['dt_dem']:.3g} s exceeds {plan['dt_dem_max']:.3g} s = 0.5 rho h^2/mu, the "
+            "explicit limit of the boundary particles' viscous coupling to the fluid (measured: "
+            "0.75 and 1.0 rho h^2/mu diverged); use coupling_interval <= "
+            f"{max(k_max, 1)}")
     if plan["c0"] < 10.0 * plan["flow_speed"]:
         raise CoupledRefused(
             f"refused: c0 = {plan['c0']:.3g} m/s < 10 x flow speed {plan['flow_speed']:.3g} m/s "
@@ -151,7 +163,7 @@ def build_sph_pure_shear(spec, O, packing) -> dict:
         wall = utils.box(center=tuple(c), extents=tuple(half), fixed=True, material=mat)
         wall.groupMask = 0
         walls[name] = [O.bodies.append(wall), axis, 0.0, False]
-    O.dt = plan["dt"]
+    O.dt = plan["dt"] * plan["interval"]
     return {
         "walls": walls,
         "particle_ids": ids,
@@ -186,7 +198,8 @@ class PureShearStepper:
         self.spec, self.info, self.O = spec, info, O
         self.plan = plan = info["plan"]
         ld = spec["loading"]
-        self.dt = plan["dt"]
+        self.interval = int(plan["interval"])
+        self.dt = plan["dt"] * self.interval  # YADE step = one coupling interval [s]
         self.sd = float(ld["differential_stress"])
         self.depth = float(info["depth"])
         self.v_wall = ld["rate_factor"] * plan["rate_yy"] * plan["height"] / 2.0
@@ -194,12 +207,13 @@ class PureShearStepper:
         self.alpha = 1.0 / ld["filter_steps"]
         self.mass = float(info["boundary_mass"])
         self.bids = [int(i) for g in GROUPS for i in info["groups"][g]]
-        self.gid = np.concatenate([np.full(len(info["groups"][g]), k)
+        self.gid = np.concatenate([np.full(len(info["groups"][g]), k, dtype=np.int64)
                                    for k, g in enumerate(GROUPS)])
+        self._axis = np.array(AXIS, dtype=np.int64)
+        self._sign = np.array(SIGN)
         self.gmass = np.array([self.mass * len(info["groups"][g]) for g in GROUPS])
         self.gmass[2:] *= ld.get("wall_mass_factor", 1.0)
         self.row_of = {b: k for k, b in enumerate(self.bids)}
-        self._gsel = [np.flatnonzero(self.gid == k) for k in range(4)]
         self.F = np.zeros((len(self.bids), 3))
         self.wall_ids = [info["walls"][g][0] for g in GROUPS]
         self.faces0 = np.array([info["faces0"][g] for g in GROUPS])
@@ -245,8 +259,12 @@ class PureShearStepper:
                                float(self.spec["fluid"]["viscosity"]), v=v)
         fluid.rho[:] = rho
         self.br = CouplingBridge(self.O, fluid, self._config(), self.bids, coupling="sph",
-                                 dt=self.dt, band_every=self.spec["fluid"].get("band_every", 10),
-                                 depth=self.depth)
+                                 dt=p["dt"], band_every=self.spec["fluid"].get("band_every", 10),
+                                 depth=self.depth, interval=self.interval,
+                                 # the lattice volume, not the bridge's default (the mean m/rho
+                                 # of the fluid it is given): rebuilt from a checkpoint, that
+                                 # mean differs (rho != rho0) and so did every virtual mass
+                                 virtual_volume=p["dx"] * p["dy"])
         self.br.step_count = self.step_count
         self._band_ref = None
         self._set_perm_f = self.O.forces.setPermF
@@ -266,6 +284,7 @@ class PureShearStepper:
         self._add_timers()
         np.savez(path, x=br.state.x[:n], v=br.state.v[:n], rho=br.state.rho[:n], u=self.u,
                  disp=self.disp, sigma_yy=self.sigma_yy, step_count=self.step_count,
+                 band_ids=np.array(br.band_ids, dtype=np.int64),
                  timers=np.array([self.acc_timers.get(k, 0.0) for k in _TIMER_KEYS]))
 
     def load(self, path, O) -> None:
@@ -276,7 +295,13 @@ class PureShearStepper:
         self.step_count = int(d["step_count"])
         self.acc_timers = dict(zip(_TIMER_KEYS, d["timers"].tolist(), strict=True))
         self._make_bridge(d["x"], d["v"], d["rho"])
-        self.br.refresh_band()
+        # the band of the saved step (not a fresh selection): same virtual rows in the same order
+        # as the uninterrupted run; with the neighbour rows sorted by index (sph_plugin.
+        # neighbours) the resumed run then adds in the same order (measured: bit-identical)
+        if "band_ids" in d:
+            self.br.set_band(d["band_ids"].tolist())
+        else:
+            self.br.refresh_band()
 
     def _add_timers(self):
         br = self.br
@@ -289,13 +314,14 @@ class PureShearStepper:
     def _band_rows(self):
         br = self.br
         rows = np.array([self.row_of[b] for b in br.band_ids], dtype=np.int64)
-        g = self.gid[rows]
         self._band_rows_all = rows
-        self._band_group = [np.flatnonzero(g == k) for k in range(4)]
+        self._band_group = self.gid[rows]
         self._band_ref = br.band_ids
 
     def step(self) -> None:
-        from sph_plugin.coupling import _kick_drift
+        """One coupling interval: k fluid sub-steps (``CouplingBridge.advance_fluid``), then the
+        wall control from the interval's mean fluid force, hand-back, one YADE step k dt."""
+        from sph_plugin.groups import assemble_group_forces, group_normal_forces
 
         br, dt = self.br, self.dt
         tb = time.perf_counter()
@@ -304,45 +330,43 @@ class PureShearStepper:
         if br.band_ids is not self._band_ref:
             self._band_rows()
         br.timers["band"] += time.perf_counter() - tb
-        br.evaluate()
+        br.advance_fluid()
         t0 = time.perf_counter()
-        fout = br.fout[: br.m_band]
-        for k in range(4):  # outward normal force of the fluid on each group [N]
-            self.fn[k] = SIGN[k] * fout[self._band_group[k], AXIS[k]].sum()
+        fband = br.fmean
+        # outward normal force of the fluid on each group [N]
+        group_normal_forces(fband, br.m_band, self._band_group, self._axis, self._sign, self.fn)
+        fn = self.fn.tolist()
         Lx, Ly = self.lengths()
-        s_yy = (self.fn[0] + self.fn[1]) / (2.0 * Lx * self.depth)
+        s_yy = (fn[0] + fn[1]) / (2.0 * Lx * self.depth)
         self.sigma_yy += self.alpha * (s_yy - self.sigma_yy)
         t_half = (self.step_count + 0.5) * dt
         ramp = min(1.0, t_half / self.ramp_t) if self.ramp_t > 0 else 1.0
-        u_new = np.empty(4)
-        u_new[0:2] = -self.v_wall * ramp  # top and bottom move inwards
+        u_old = self.u
+        u = u_old.tolist()
         f_side = (self.sigma_yy - self.sd) * Ly * self.depth  # inward push of each side wall
-        u_new[2:] = self.u[2:] + dt * (self.fn[2:] - f_side) / self.gmass[2:]
-        F = self.F
-        F[:] = 0.0
-        F[self._band_rows_all] = fout
-        for k in range(4):  # normal: the particles move with their wall
-            F[self._gsel[k], AXIS[k]] = SIGN[k] * self.mass * (u_new[k] - self.u[k]) / dt
-        deque(map(self._set_perm_f, self.bids, F.tolist()), 0)
+        g2, g3 = float(self.gmass[2]), float(self.gmass[3])
+        # top and bottom move inwards; the sides by Newton's law under fluid force and push
+        u_new = np.array([-self.v_wall * ramp, -self.v_wall * ramp,
+                          u[2] + dt * (fn[2] - f_side) / g2, u[3] + dt * (fn[3] - f_side) / g3])
+        # tangential: the fluid force; normal: the particles move with their wall
+        assemble_group_forces(fband, br.m_band, self._band_rows_all, self.gid, self._axis,
+                              self._sign, self.mass, u_old, u_new, dt, self.F)
+        deque(map(self._set_perm_f, self.bids, self.F.tolist()), 0)
+        un = u_new.tolist()
         for k in range(4):
             fw = [0.0, 0.0, 0.0]
-            fw[AXIS[k]] = SIGN[k] * self.fn[k]
+            fw[AXIS[k]] = SIGN[k] * fn[k]
             self._set_perm_f(self.wall_ids[k], tuple(fw))
             vw = [0.0, 0.0, 0.0]
-            vw[AXIS[k]] = SIGN[k] * u_new[k]
+            vw[AXIS[k]] = SIGN[k] * un[k]
             self._walls[k].state.vel = tuple(vw)
         self.u = u_new
         self.disp += dt * u_new
         t1 = time.perf_counter()
-        a = br._v
-        _kick_drift(a["kind"], a["x"], a["v"], a["rho"], a["acc"], a["drho"], a["xdot"], dt,
-                    not br._summation, br.lo, br.box, br.periodic)
-        t2 = time.perf_counter()
         self.O.step()
-        t3 = time.perf_counter()
+        t2 = time.perf_counter()
         br.timers["handback"] += t1 - t0
-        br.timers["sph"] += t2 - t1
-        br.timers["yade"] += t3 - t2
+        br.timers["yade"] += t2 - t1
         br.timed_steps += 1
         br.step_count += 1
         br.time += dt

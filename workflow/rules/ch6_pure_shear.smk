@@ -54,6 +54,8 @@ rule fig_6_7:
 
 # resolution levels (fluid particles across) of the benchmark, per preset
 CH6_BENCH = {"smoke": [6, 8, 10], "quick": [10, 20, 30], "paper": [10, 20, 40]}
+# coupling intervals k (fluid sub-steps per YADE step) benchmarked at the preset's resolution
+CH6_INTERVALS = {"smoke": [1, 2], "quick": [1, 2, 4, 8], "paper": [1, 2, 4, 8]}
 
 
 rule ch6_coupling_benchmark:
@@ -63,7 +65,10 @@ rule ch6_coupling_benchmark:
         "results/benchmarks/coupling.csv",
     params:
         resolutions=CH6_BENCH[PRESET],
+        intervals=CH6_INTERVALS[PRESET],
         quick_nx=RUNS[(CH6, "mu1000_s100")]["block"]["nx"],
+        bench_steps=300,
+        bench_rounds=7,
         py=PY,
         work="results/benchmarks/coupling_runs",
     threads: 1

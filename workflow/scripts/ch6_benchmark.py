@@ -1,11 +1,20 @@
 """Snakemake script: coupling speed/accuracy benchmark -> results/benchmarks/coupling.csv.
 
-Rows: measured-viscosity error (one run, sigma_diff / (2 d(eps_xx - eps_yy)/dt) vs applied)
-against resolution (fluid particles across) and wall time; coupling interval k = 1 (same dt
-on both sides: no multi-rate scheme); the cost split per coupled step (YADE step, state
-exchange, SPH, force hand-back, band refresh) and, at the quick resolution, the bare YADE step
-and bare SPH step for the same particle counts (yade_scripts/bench_coupling.py); one case at
-a second density scaling (block Reynolds number 4x larger)."""
+Rows (one run each through the runner, mu = 1000 Pa s, sigma_diff = 100 Pa):
+
+* ``res{n}``: measured-viscosity error (sigma_diff / (2 d(eps_xx - eps_yy)/dt) vs applied)
+  against resolution (fluid particles across) and wall time, coupling interval k = 1;
+* ``res{quick}_k{k}``: the same at the quick resolution with the multi-rate scheme, k fluid
+  sub-steps per YADE step (``fluid.coupling_interval``); ``viscosity_shift_vs_k1`` is the
+  change of the measured viscosity against k = 1 (the error k costs);
+* ``scaling_re{..}``: a second density scaling (block Reynolds number 4x larger).
+
+``yade_ms, exchange_ms, sph_ms, handback_ms, band_ms`` are the run's own mean cost per
+coupling interval (k fluid steps); ``per_fluid_step_ms`` = their sum / k. At the quick
+resolution, for every k, ``yade_scripts/bench_coupling.py`` times the coupled step, the bare
+SPH step and the bare YADE step of the same particles interleaved in one process (``bench_*``
+columns, medians over rounds; the cost targets are evaluated on these, because the run's
+timers and a separate bare benchmark see different load on the shared machine)."""
 
 import json
 import math
@@ -21,17 +30,49 @@ sm = snakemake  # noqa: F821 - injected by Snakemake
 sys.stderr = open(sm.log[0], "w")
 base = json.loads(Path(sm.input.spec).read_text())
 work = Path(sm.params.work)
+quick = sm.params.quick_nx
 cases = [(f"res{n}", {"block": {"nx": n, "ny": int(round(n * 2.0 / math.sqrt(3.0)))}})
          for n in sm.params.resolutions]
+cases += [(f"res{quick}_k{k}", {"fluid": {"coupling_interval": k}})
+          for k in sm.params.intervals if k != 1]
 re0 = base["fluid"]["reynolds"]
 cases.append((f"scaling_re{4 * re0:g}", {"fluid": {"reynolds": 4 * re0}}))
+
+
+def bench(spec_path: Path, k: int) -> dict:
+    b = subprocess.run([sm.params.py, str(ROOT / "yade_scripts/bench_coupling.py"),
+                        str(spec_path), str(sm.params.bench_steps), str(sm.params.bench_rounds),
+                        str(k)], capture_output=True, text=True)
+    line = [s for s in b.stdout.splitlines() if s.startswith("RESULT ")]
+    if not line:
+        print(f"bench_coupling failed for {spec_path} k={k}:\n{b.stderr[-3000:]}",
+              file=sys.stderr)
+        return {}
+    r = json.loads(line[-1][7:])
+    s = r["split_ms"]
+    return {"bench_coupled_ms": r["coupled_ms"], "bench_per_fluid_step_ms": r["coupled_ms"] / k,
+            "bench_yade_ms": s["yade"], "bench_exchange_ms": s["exchange"],
+            "bench_sph_ms": s["sph"], "bench_handback_ms": s["handback"],
+            "bench_band_ms": s["band"], "sph_bare_ms": r["sph_bare_ms"],
+            "yade_bare_ms": r["yade_bare_ms"], "coupled_over_bare": r["coupled_over_bare"],
+            "coupled_over_bare_min_round": min(r["coupled_over_bare_rounds"]),
+            "coupled_over_bare_max_round": max(r["coupled_over_bare_rounds"]),
+            "bench_exchange_handback_fraction": r["exchange_handback_fraction"],
+            "sph_coupled_over_bare": r["sph_coupled_over_bare"],
+            "neighbour_builds_coupled": r["neighbour_builds"]["coupled"],
+            "neighbour_builds_bare": r["neighbour_builds"]["bare"],
+            "bench_fluid_steps": r["neighbour_builds"]["fluid_steps"]}
+
+
 rows = []
 for name, ov in cases:
     spec = derive(base, ov, name)
+    k = int(spec["fluid"].get("coupling_interval", 1))
     r = run(sm.params.py, spec, work / name)
-    row = {"case": name, "resolution": spec["block"]["nx"], "coupling_interval": 1,
+    row = {"case": name, "resolution": spec["block"]["nx"], "coupling_interval": k,
            "reynolds": r["reynolds"], "dt": r["dt"], "dt_criterion": r["dt_criterion"],
-           "steps": r["steps_planned"], "outcome": r["outcome"]}
+           "steps": r["steps_planned"], "fluid_steps": r["steps_planned"] * k,
+           "outcome": r["outcome"]}
     if r["outcome"] == "completed":
         meta = r["meta"]
         c = meta["cost_ms"]
@@ -42,24 +83,23 @@ for name, ov in cases:
                     "viscosity_error": abs(r["ratio"] - 1.0), "wall_s": meta["wall_s"],
                     "yade_ms": c["yade"], "exchange_ms": c["exchange"], "sph_ms": c["sph"],
                     "handback_ms": c["handback"], "band_ms": c["band"], "coupled_ms": total,
+                    "per_fluid_step_ms": total / k,
                     "exchange_handback_fraction": (c["exchange"] + c["handback"]) / total})
-        if spec["block"]["nx"] == sm.params.quick_nx and name.startswith("res"):
-            b = subprocess.run([sm.params.py, str(ROOT / "yade_scripts/bench_coupling.py"),
-                                str(work / name / "spec.json"), "1000"], capture_output=True,
-                               text=True)
-            line = [s for s in b.stdout.splitlines() if s.startswith("RESULT ")]
-            if line:
-                bare = json.loads(line[-1][7:])
-                row.update({"yade_bare_ms": bare["yade_bare_ms"],
-                            "sph_bare_ms": bare["sph_bare_ms"],
-                            "coupled_over_bare": total / (bare["yade_bare_ms"]
-                                                          + bare["sph_bare_ms"])})
     else:
         row["reason"] = r["reason"]
+    if spec["block"]["nx"] == quick and name.startswith("res") and r["outcome"] == "completed":
+        row.update(bench(work / name / "spec.json", k))
     rows.append(row)
 df = pd.DataFrame(rows)
-df["target_exchange_handback_le_25pct"] = df.get("exchange_handback_fraction", pd.Series(
-    dtype=float)) <= 0.25
+k1 = df[(df["case"] == f"res{quick}")]
+if len(k1) and "viscosity_measured" in df:
+    v1 = float(k1["viscosity_measured"].iloc[0])
+    df["viscosity_shift_vs_k1"] = df["viscosity_measured"] / v1 - 1.0
+    df.loc[df["resolution"] != quick, "viscosity_shift_vs_k1"] = float("nan")
+frac = df["bench_exchange_handback_fraction"] if "bench_exchange_handback_fraction" in df \
+    else pd.Series(dtype=float)
+df["target_exchange_handback_le_25pct"] = frac.fillna(
+    df.get("exchange_handback_fraction", pd.Series(dtype=float))) <= 0.25
 if "coupled_over_bare" in df:
     df["target_coupled_le_1.25_bare"] = df["coupled_over_bare"] <= 1.25
 df.to_csv(sm.output[0], index=False)
