@@ -63,6 +63,19 @@ def peak(curve: pd.DataFrame) -> dict:
     return r
 
 
+def run_row(spec: dict, meta: dict, ts: pd.DataFrame, kind: str) -> tuple[dict, pd.DataFrame]:
+    """One run's identifiers and :func:`peak` numbers (``kind`` "tension" or "biaxial") and its
+    stress-strain curve, from the run's spec, meta and time series."""
+    c = tension_curve(ts, spec["packing"]["width"]) if kind == "tension" else biaxial_curve(ts)
+    row = {"scene": spec["scene"], "variant": spec["variant"], "kind": kind,
+           "preset": spec["preset"], "seed": spec["seed"],
+           "cohesion_micro": spec["material"]["cohesion"],
+           "rolling_resistance": spec["material"].get("rolling_resistance", "all_contacts"),
+           "confining_stress": spec["loading"].get("confining_stress", 0.0),
+           "n_particles": meta.get("n_particles"), "wall_s": meta.get("wall_s"),
+           "width": spec["packing"]["width"], **peak(c)}
+    return row, c
+
 def mohr_coulomb_fit(sigma_3, sigma_1) -> dict:
     """Least-squares sigma_1 = UCS + N sigma_3 -> friction angle (deg), cohesion, with standard
     errors by first-order propagation (NaN with only two points)."""

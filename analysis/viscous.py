@@ -125,3 +125,54 @@ def calibration_rows(runs: pd.DataFrame) -> tuple[pd.DataFrame, dict]:
             "pooled_value", "pooled_std", "scene", "preset", "n_particles", "wall_s_total",
             "note"]
     return pd.DataFrame(rows)[cols], fits
+
+
+def resolution_rows(runs: pd.DataFrame) -> pd.DataFrame:
+    """Macroscopic viscosity (slope) and rate-independent stress per sample width: one row per
+    (width, seed) with the fit's standard error and the wall time per run, and one row per width
+    (``seed`` = "all") with mean +/- std over seeds, the mean per-seed fit error, and the pooled
+    fit over all its runs. Runs need ``width``, ``seed``, ``strain_rate``, ``sigma_diff``,
+    ``wall_s``, ``n_particles``, ``viscosity_micro``, ``dash_half``, ``preset``."""
+    out = []
+    for w, gw in runs.groupby("width", sort=True):
+        mat = (f"quasi_viscous_matrix_alpha{gw['viscosity_micro'].iloc[0]:g}"
+               + ("_halfD" if bool(gw["dash_half"].iloc[0]) else ""))
+        ident = {"material": mat, "width": float(w), "preset": gw["preset"].iloc[0]}
+        per_seed = {}
+        for seed, g in gw.groupby("seed", sort=True):
+            if g["strain_rate"].nunique() < 2:
+                continue  # a seed with fewer than two rates (partial results) has no slope
+            f = fit_viscosity(g["strain_rate"], g["sigma_diff"])
+            per_seed[seed] = f
+            for prop, key in (("macro_viscosity", "slope"),
+                              ("rate_independent_stress", "intercept")):
+                out.append({**ident, "seed": str(seed),
+                            "n_particles": float(g["n_particles"].mean()), "property": prop,
+                            "value": f[key], "std": f[f"{key}_std"], "fit_se": f[f"{key}_std"],
+                            "n_seeds": 1, "n_runs": int(len(g)),
+                            "wall_s_per_run_mean": float(g["wall_s"].mean()),
+                            "wall_s_runs_total": float(g["wall_s"].sum())})
+        if not per_seed:
+            continue
+        used = gw[gw["seed"].isin(list(per_seed))]
+        pooled = fit_viscosity(used["strain_rate"], used["sigma_diff"])
+        for prop, key in (("macro_viscosity", "slope"), ("rate_independent_stress", "intercept")):
+            vals = np.array([f[key] for f in per_seed.values()])
+            ses = np.array([f[f"{key}_std"] for f in per_seed.values()])
+            out.append({**ident, "seed": "all", "n_particles": float(used["n_particles"].mean()),
+                        "property": prop, "value": float(vals.mean()),
+                        "std": float(vals.std(ddof=1)) if len(vals) > 1 else float("nan"),
+                        "fit_se": float(ses.mean()), "n_seeds": int(len(vals)),
+                        "n_runs": int(len(used)), "pooled_value": pooled[key],
+                        "pooled_std": pooled[f"{key}_std"],
+                        "wall_s_per_run_mean": float(used["wall_s"].mean()),
+                        "wall_s_runs_total": float(used["wall_s"].sum())})
+    cols = ["material", "width", "seed", "n_particles", "property", "value", "std", "fit_se",
+            "n_seeds", "n_runs", "pooled_value", "pooled_std", "thesis_value",
+            "wall_s_per_run_mean", "wall_s_runs_total", "preset"]
+    if not out:
+        return pd.DataFrame(columns=cols)
+    df = pd.DataFrame(out)
+    df["thesis_value"] = np.where(df["property"] == "macro_viscosity",
+                                  THESIS_MACRO_VISCOSITY[0], np.nan)
+    return df.reindex(columns=cols).reset_index(drop=True)

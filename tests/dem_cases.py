@@ -240,6 +240,62 @@ def case_guards():
     return out
 
 
+def case_rolling_resistance():
+    """Contact moment of a bonded pair rolled on each other without slip (counter-rotation,
+    equal surface speeds: no shear increment), first intact, then after the bond broke in shear
+    (the discs still pressed together), for material.rolling_resistance all_contacts and
+    bonds_only. The moment is the torque on disc a minus the lever arm of the contact force."""
+    out = {}
+    E, nu, C, tphi = 1.0, 0.3, 0.01, 0.6
+    ra, rb, w, n = 0.5, 0.3, 0.01, 100
+
+    def moment_on_a(a, b):
+        i = O.interactions[a, b]
+        f, t = O.forces.f(a), O.forces.t(a)
+        arm = i.geom.contactPoint - O.bodies[a].state.pos
+        return float(t[2] - (arm[0] * f[1] - arm[1] * f[0]))
+
+    def roll(a, b):
+        O.bodies[a].state.angVel = (0, 0, w)
+        O.bodies[b].state.angVel = (0, 0, -w * ra / rb)
+        for _ in range(n):
+            O.step()
+        m = moment_on_a(a, b)
+        for i in (a, b):
+            O.bodies[i].state.angVel = (0, 0, 0)
+        return m
+
+    for mode in ("all_contacts", "bonds_only"):
+        O.reset()
+        bm = mat.bonded_material(O, E, nu, 1.0, C, tphi)
+        a = _disc(0.0, 0.0, ra, bm)
+        b = _disc(0.78, 0.0, rb, bm)
+        O.engines = mat.bonded_engines(1.1, 0.0, rolling_resistance=mode)
+        O.dt = 1e-3
+        O.step()
+        mat.finish_bonding(O, {"young": E, "poisson": nu, "cohesion": C, "tan_phi": tphi})
+        for i in (a, b):
+            O.bodies[i].state.blockedDOFs = "xyzXYZ"
+            O.bodies[i].state.vel = (0, 0, 0)
+        m_intact = roll(a, b)
+        O.bodies[b].state.vel = (0, 1e-2, 0)  # shear the bond until it breaks
+        k = 0
+        while not O.interactions[a, b].phys.cohesionBroken and k < 20000:
+            O.step()
+            k += 1
+        O.bodies[b].state.vel = (0, 0, 0)
+        O.step()
+        m_broken = roll(a, b)
+        ph = O.interactions[a, b].phys
+        out[mode] = {"m_intact": m_intact, "m_broken": m_broken, "broken": bool(ph.cohesionBroken),
+                     "real": bool(O.interactions[a, b].isReal), "shear_steps": k,
+                     "fn_broken": float(ph.normalForce.norm()),
+                     "always_use_moment_law": bool(O.engines[2].lawDispatcher.functors[0]
+                                                   .always_use_moment_law)}
+    theta = w * (1 + ra / rb) * n * O.dt  # relative rotation of one rolling phase
+    out["kr_theta"] = math.pi * E * theta
+    return out
+
 
 def case_watch_vs_scan():
     """A smoke biaxial test to past its peak with three recorders on the same scene: one as the
@@ -372,7 +428,6 @@ def case_shear_walls():
             })
         out[mode] = res
     return out
-
 
 
 def case_walls():

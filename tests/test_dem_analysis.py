@@ -126,3 +126,54 @@ def test_resolution_rows_per_width_mean_std_and_wall_time():
     assert phi["value"].to_numpy() == pytest.approx([30.0, 30.0])  # N = 3 -> phi = 30 deg
     assert ucs.loc[20.0, "wall_s_per_run_mean"] == pytest.approx(20.0)
     assert ucs.loc[20.0, "n_runs_total"] == 12
+
+
+def test_viscous_resolution_rows_per_width_and_seed():
+    """Per width: per-seed slope with its fit error and wall time; mean/std over seeds."""
+    from analysis.viscous import resolution_rows
+
+    rows = []
+    for w, base in ((20.0, 3.0), (40.0, 4.0)):
+        for seed, d in ((1, -0.5), (2, 0.0), (3, 0.5)):
+            for k, r in enumerate((1e-4, 2e-4, 4e-4, 8e-4)):
+                ss = steady_state(pure_shear_series(synthetic_ts(r, base + d, w0=w, h0=w)),
+                                  (0.4, 1.0))
+                # a small non-linear wiggle so the fit has a finite error
+                ss["sigma_diff"] += 1e-6 * (-1) ** k
+                rows.append({"seed": seed, "preset": "quick", "n_particles": w * w,
+                             "wall_s": w / 10, "viscosity_micro": 0.1, "dash_half": False,
+                             "width": w, **ss})
+    t = resolution_rows(pd.DataFrame(rows))
+    mv = t[(t["property"] == "macro_viscosity")]
+    summary = mv[mv["seed"] == "all"].set_index("width")
+    assert summary.loc[20.0, "value"] == pytest.approx(3.0, rel=1e-3)
+    assert summary.loc[40.0, "value"] == pytest.approx(4.0, rel=1e-3)
+    assert summary.loc[40.0, "std"] == pytest.approx(0.5, rel=1e-2)
+    assert summary.loc[40.0, "n_seeds"] == 3 and summary.loc[40.0, "n_runs"] == 12
+    assert summary.loc[40.0, "wall_s_per_run_mean"] == pytest.approx(4.0)
+    assert summary.loc[40.0, "thesis_value"] == 4.03
+    seeds = mv[(mv["seed"] != "all") & (mv["width"] == 40.0)].set_index("seed")
+    assert seeds.loc["3", "value"] == pytest.approx(4.5, rel=1e-3)
+    assert 0 < seeds.loc["3", "fit_se"] < 0.05
+
+
+def test_rolling_resistance_config_is_validated():
+    """A wrong material.rolling_resistance is refused before any run, naming the key and the
+    allowed values."""
+    import copy
+    import sys
+
+    import yaml
+    from conftest import ROOT
+
+    sys.path.insert(0, str(ROOT / "workflow"))
+    import specs
+
+    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    specs.validate_config(cfg)
+    assert specs.resolve(cfg, "bonded_rolling_biaxial", "seed1_s0", "quick")["material"][
+        "rolling_resistance"] == "bonds_only"
+    bad = copy.deepcopy(cfg)
+    bad["scenes"]["bonded_rolling_biaxial"]["base"]["material"]["rolling_resistance"] = "bends"
+    with pytest.raises(specs.ConfigError, match=r"rolling_resistance = 'bends'.*all_contacts"):
+        specs.validate_config(bad)

@@ -90,6 +90,30 @@ def test_brittle_beam_constants_and_tensile_strength():
     assert math.isclose(r["fmax"], fn_max, rel_tol=2e-3)
 
 
+
+@pytest.mark.yade
+def test_rolling_resistance_bonds_only_drops_moments_after_break():
+    """material.rolling_resistance: rolling without slip gives the elastic bending moment
+    kr theta (kr = pi E, theta the relative rotation; the law uses the rotation at the start of
+    the last step, so (n-1)/n of it) on an intact bond in both modes; after a shear break with
+    the discs still pressed together, all_contacts keeps the moment of the whole rotation since
+    the contact formed, bonds_only (ESyS RotFriction-like) none at all."""
+    from yade_scripts.materials import moment_law_everywhere
+
+    r = run_case("rolling_resistance")
+    n = 100
+    one = r["kr_theta"] * (n - 1) / n
+    two = r["kr_theta"] * (2 * n - 1) / n
+    for mode in ("all_contacts", "bonds_only"):
+        d = r[mode]
+        assert d["always_use_moment_law"] is (mode == "all_contacts")
+        assert math.isclose(abs(d["m_intact"]), one, rel_tol=1e-6), (mode, d)
+        assert d["broken"] and d["real"] and d["fn_broken"] > 0, (mode, d)
+    assert math.isclose(abs(r["all_contacts"]["m_broken"]), two, rel_tol=1e-6)
+    assert abs(r["bonds_only"]["m_broken"]) < 1e-12 * one
+    with pytest.raises(ValueError, match="material.rolling_resistance"):
+        moment_law_everywhere("some_contacts")
+
 @pytest.mark.yade
 def test_time_step_above_critical_is_refused(small_packing, tmp_path):
     from conftest import run_scene, small_spec

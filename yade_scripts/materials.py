@@ -361,11 +361,32 @@ def set_disc_mass(body, density: float) -> None:
     body.state.inertia = (i, i, i)
 
 
-def bonded_engines(detection_factor: float, damping: float, extra=()):
+# material.rolling_resistance -> Law2_ScGeom6D_CohFrictPhys_CohesionMoment.always_use_moment_law.
+# YADE 2023.02a (attribute doc, and measured in tests/dem_cases.py case_rolling_resistance):
+# False computes and applies bending/twisting moments only while a contact is cohesive
+# (cohesionBroken false); a broken bond and every contact formed after the bonding step
+# (setCohesionOnNewContacts=False, so cohesionBroken true) then carry no moment, like ESyS's
+# RotFriction. True gives every contact the elastic moments (kr, ktw), with no limit at
+# etaRoll = -1. Default all_contacts (the calibration in materials.csv and the ch. 7 scenes).
+ROLLING_RESISTANCE = {"all_contacts": True, "bonds_only": False}
+
+
+def moment_law_everywhere(rolling_resistance: str = "all_contacts") -> bool:
+    """always_use_moment_law for a ``material.rolling_resistance`` value (ValueError naming the
+    key and the allowed values otherwise)."""
+    if rolling_resistance not in ROLLING_RESISTANCE:
+        raise ValueError(f"material.rolling_resistance = {rolling_resistance!r}: allowed "
+                         f"{sorted(ROLLING_RESISTANCE)}")
+    return ROLLING_RESISTANCE[rolling_resistance]
+
+
+def bonded_engines(detection_factor: float, damping: float, extra=(),
+                   rolling_resistance: str = "all_contacts"):
     """Engine list for bonded discs between Box walls, driven by a Python loop around O.step().
 
     ``detection_factor`` > 1 bonds neighbours within that fraction of their radii at the first
-    step; :func:`finish_bonding` resets it to 1 afterwards.
+    step; :func:`finish_bonding` resets it to 1 afterwards. ``rolling_resistance``: which
+    contacts carry bending/twisting moments (:data:`ROLLING_RESISTANCE`).
     """
     from yade.wrapper import (
         Bo1_Box_Aabb,
@@ -391,8 +412,9 @@ def bonded_engines(detection_factor: float, damping: float, extra=()):
             [Ip2_CohFrictMat_CohFrictMat_CohFrictPhys(setCohesionNow=True,
                                                       setCohesionOnNewContacts=False,
                                                       label="ip2coh")],
-            [Law2_ScGeom6D_CohFrictPhys_CohesionMoment(always_use_moment_law=True,
-                                                       label="law2coh")],
+            [Law2_ScGeom6D_CohFrictPhys_CohesionMoment(
+                always_use_moment_law=moment_law_everywhere(rolling_resistance),
+                label="law2coh")],
         ),
         *extra,
         NewtonIntegrator(damping=damping, label="newton"),

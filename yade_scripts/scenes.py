@@ -129,7 +129,9 @@ def _bonded_setup(spec, O, packing):
                                m["tan_phi"])
     wmat = mat.wall_material(O, m["young"] * m.get("wall_young_factor", 1.0))
     pids = _particles(O, packing, bmat, m["density"])
-    O.engines = mat.bonded_engines(m["bond_detection_factor"], spec["run"]["newton_damping"])
+    O.engines = mat.bonded_engines(m["bond_detection_factor"], spec["run"]["newton_damping"],
+                                   rolling_resistance=m.get("rolling_resistance",
+                                                            "all_contacts"))
     beam = m.get("bond_model", "yade_scaled") == "brittle_beam"
     if beam:
         crit = mat.brittle_beam_critical_dt(packing["pos"], packing["radius"], m["density"],

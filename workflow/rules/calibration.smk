@@ -7,14 +7,20 @@ localrules:
     calibration_table,
 
 
+# the viscous calibration's runs at this preset: smoke one size; quick/paper three sample widths
+# x three seeds x four rates (config preset_variants); materials.csv from the preset's own size
+CAL_V = specs.preset_variants(config, "viscous_calibration", PRESET)
+
+
 rule calibration_viscous:
     input:
-        specs=specs.family_run_files(RUNS, "viscous_pure_shear", "spec.json"),
-        metas=specs.family_run_files(RUNS, "viscous_pure_shear", "meta.json"),
-        series=specs.family_run_files(RUNS, "viscous_pure_shear", "timeseries.csv"),
+        specs=specs.scene_run_files("viscous_calibration", CAL_V, "spec.json"),
+        metas=specs.scene_run_files("viscous_calibration", CAL_V, "meta.json"),
+        series=specs.scene_run_files("viscous_calibration", CAL_V, "timeseries.csv"),
     output:
         runs="results/calibration/viscous_runs.csv",
         rows="results/calibration/parts/viscous.csv",
+        resolution="results/calibration/viscous_resolution.csv",
         figure="results/calibration/fig_viscous_calibration.png",
     log:
         "results/calibration/viscous.log",
@@ -23,6 +29,30 @@ rule calibration_viscous:
         runtime=5,
     script:
         "../scripts/calibration_viscous.py"
+
+
+# Experiment (docs/calibration.md): dashpot length (r1+r2)/2 (thesis text) vs r1+r2 (ESyS source,
+# default), preset's size, same seeds and rates. Its own target, not part of 'all'.
+DASH_HALF = specs.preset_variants(config, "viscous_dashpot_half", PRESET)
+
+
+rule calibration_viscous_dashpot:
+    input:
+        ref_specs=specs.scene_run_files("viscous_calibration", CAL_V, "spec.json"),
+        ref_metas=specs.scene_run_files("viscous_calibration", CAL_V, "meta.json"),
+        ref_series=specs.scene_run_files("viscous_calibration", CAL_V, "timeseries.csv"),
+        exp_specs=specs.scene_run_files("viscous_dashpot_half", DASH_HALF, "spec.json"),
+        exp_metas=specs.scene_run_files("viscous_dashpot_half", DASH_HALF, "meta.json"),
+        exp_series=specs.scene_run_files("viscous_dashpot_half", DASH_HALF, "timeseries.csv"),
+    output:
+        "results/calibration/viscous_dashpot_experiment.csv",
+    log:
+        "results/calibration/viscous_dashpot_experiment.log",
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/calibration_viscous_dashpot.py"
 
 
 # the bonded calibration's runs at this preset: smoke one size and seed; quick/paper three
@@ -51,6 +81,40 @@ rule calibration_bonded:
         runtime=5,
     script:
         "../scripts/calibration_bonded.py"
+
+
+# Experiment (docs/calibration.md): bending/twisting moments on intact bonds only
+# (material.rolling_resistance bonds_only) vs all contacts (default), preset's size, same seeds
+# and confinements. Its own target, not part of 'all'.
+RR_T = specs.preset_variants(config, "bonded_rolling_tension", PRESET)
+RR_B = specs.preset_variants(config, "bonded_rolling_biaxial", PRESET)
+
+
+rule calibration_bonded_rolling:
+    input:
+        ref_t_specs=specs.scene_run_files("bonded_calibration_tension", CAL_T, "spec.json"),
+        ref_t_metas=specs.scene_run_files("bonded_calibration_tension", CAL_T, "meta.json"),
+        ref_t_series=specs.scene_run_files("bonded_calibration_tension", CAL_T, "timeseries.csv"),
+        ref_b_specs=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "spec.json"),
+        ref_b_metas=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "meta.json"),
+        ref_b_series=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "timeseries.csv"),
+        exp_t_specs=specs.scene_run_files("bonded_rolling_tension", RR_T, "spec.json"),
+        exp_t_metas=specs.scene_run_files("bonded_rolling_tension", RR_T, "meta.json"),
+        exp_t_series=specs.scene_run_files("bonded_rolling_tension", RR_T, "timeseries.csv"),
+        exp_b_specs=specs.scene_run_files("bonded_rolling_biaxial", RR_B, "spec.json"),
+        exp_b_metas=specs.scene_run_files("bonded_rolling_biaxial", RR_B, "meta.json"),
+        exp_b_series=specs.scene_run_files("bonded_rolling_biaxial", RR_B, "timeseries.csv"),
+    output:
+        table="results/calibration/bonded_rolling_experiment.csv",
+        runs="results/calibration/bonded_rolling_runs.csv",
+        figure="results/calibration/fig_bonded_rolling_experiment.png",
+    log:
+        "results/calibration/bonded_rolling_experiment.log",
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/calibration_bonded_rolling.py"
 
 
 rule calibration_table:

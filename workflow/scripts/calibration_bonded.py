@@ -11,12 +11,10 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from analysis.bonded import (  # noqa: E402
-    biaxial_curve,
     bonded_rows,
     mohr_coulomb_fit,
-    peak,
     resolution_rows,
-    tension_curve,
+    run_row,
 )
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
@@ -26,17 +24,10 @@ sys.stderr = open(sm.log[0], "w")
 def load(specs, metas, series, kind):
     out, curves = [], []
     for sp, me, ts in zip(specs, metas, series, strict=True):
-        spec, meta = json.loads(open(sp).read()), json.loads(open(me).read())
-        ts = pd.read_csv(ts)
-        c = tension_curve(ts, spec["packing"]["width"]) if kind == "tension" else biaxial_curve(ts)
-        out.append({"scene": spec["scene"], "variant": spec["variant"], "kind": kind,
-                    "preset": spec["preset"], "seed": spec["seed"],
-                    "cohesion_micro": spec["material"]["cohesion"],
-                    "confining_stress": spec["loading"].get("confining_stress", 0.0),
-                    "n_particles": meta.get("n_particles"), "wall_s": meta.get("wall_s"),
-                    "width": spec["packing"]["width"],
-                    **peak(c)})
-        curves.append((out[-1], c))
+        row, c = run_row(json.loads(open(sp).read()), json.loads(open(me).read()),
+                         pd.read_csv(ts), kind)
+        out.append(row)
+        curves.append((row, c))
     return pd.DataFrame(out), curves
 
 

@@ -1,5 +1,6 @@
 """Snakemake script: pure-shear runs of the quasi-viscous matrix -> per-run table, calibration
-rows (macroscopic viscosity per seed, mean +/- std over seeds) and a figure."""
+rows (macroscopic viscosity per seed, mean +/- std over seeds; the preset's own, largest, sample
+width), the resolution x seed table (every width) and a figure."""
 
 import json
 import sys
@@ -10,7 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from analysis.viscous import calibration_rows, run_summary  # noqa: E402
+from analysis.viscous import calibration_rows, resolution_rows, run_summary  # noqa: E402
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 sys.stderr = open(sm.log[0], "w")
@@ -21,6 +22,9 @@ for sp, me, ts in zip(sm.input.specs, sm.input.metas, sm.input.series, strict=Tr
     runs.append(run_summary(spec, meta, pd.read_csv(ts)))
 runs = pd.DataFrame(runs)
 runs.to_csv(sm.output.runs, index=False)
+resolution_rows(runs).to_csv(sm.output.resolution, index=False)
+# materials.csv and the figure: the preset's own (largest) size, all its seeds
+runs = runs[runs["width"] == runs["width"].max()]
 rows, fits = calibration_rows(runs)
 rows.to_csv(sm.output.rows, index=False)
 

@@ -1,0 +1,32 @@
+"""Snakemake script: the dashpot-length experiment (docs/calibration.md) -> macroscopic
+viscosity with D = r1 + r2 (ESyS LinearDashpot source, our default) and D = (r1 + r2) / 2 (the
+thesis's text), same packings, rates and seeds, at the experiment's sample width."""
+
+import json
+import sys
+
+import pandas as pd
+
+from analysis.viscous import calibration_rows, run_summary
+
+sm = snakemake  # noqa: F821 - injected by Snakemake
+sys.stderr = open(sm.log[0], "w")
+
+
+def load(specs, metas, series):
+    return pd.DataFrame([run_summary(json.loads(open(sp).read()), json.loads(open(me).read()),
+                                     pd.read_csv(ts))
+                         for sp, me, ts in zip(specs, metas, series, strict=True)])
+
+
+ref = load(sm.input.ref_specs, sm.input.ref_metas, sm.input.ref_series)
+exp = load(sm.input.exp_specs, sm.input.exp_metas, sm.input.exp_series)
+ref = ref[ref["width"] == exp["width"].iloc[0]]  # the reference runs of the same size
+out = []
+for label, runs in (("r1+r2", ref), ("(r1+r2)/2", exp)):
+    rows, _ = calibration_rows(runs)
+    rows.insert(1, "dashpot_length", label)
+    rows.insert(2, "width", float(runs["width"].iloc[0]))
+    rows["wall_s_per_run_mean"] = float(runs["wall_s"].mean())
+    out.append(rows)
+pd.concat(out).to_csv(sm.output[0], index=False)
