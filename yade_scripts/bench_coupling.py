@@ -3,10 +3,11 @@ the bare YADE step and the bare SPH step of the same particles, in one process.
 
 ``python yade_scripts/bench_coupling.py SPEC.json [steps] [rounds] [interval]`` prints
 ``RESULT {json}``. After a warm-up of the coupled scene (``PureShearStepper``), ``rounds``
-rounds are run; each round times, back to back:
+short rounds are run (default 100 x 20 steps, finely interleaved so that the load of the shared
+machine hits all three alike); each round times, back to back:
 
 * ``steps`` coupled steps (one coupling interval each: k fluid steps + one YADE step), split
-  into band / exchange / sph / handback / yade by the bridge's timers;
+  into band / exchange / sph / handback / yade by the bridge's timers (wall clock);
 * ``steps x k`` bare SPH steps: the stand-alone ``sph_plugin`` Solver on a copy of the coupled
   run's active particles (fluid + the band as virtual rows, same neighbour lists), one force
   evaluation (``Solver.evaluate``: neighbour update + all passes) + the leapfrog kick of the
@@ -14,16 +15,15 @@ rounds are run; each round times, back to back:
 * ``steps`` bare ``O.step()`` of the same YADE scene (the permanent forces as left by the last
   coupled step; no Python in between).
 
-Timings of one round share the machine's load at that moment, so the ratio
-coupled / (k x bare SPH + bare YADE) is taken per round and its median reported (the machine
-is shared: absolute ms are noisy, ratios are what to compare). Counters: force evaluations and
-neighbour-candidate rebuilds per fluid step on both paths (same work, checked here).
+Reported: mean wall ms of each, the ratio coupled / (k x bare SPH + bare YADE) from the summed
+wall times and from the summed process CPU times (``coupled_over_bare_cpu``: insensitive to
+other processes on the machine), and counters (force evaluations and neighbour-candidate
+rebuilds per fluid step on both paths: the same work, checked here).
 """
 
 from __future__ import annotations
 
 import json
-import statistics
 import sys
 import time
 from pathlib import Path
@@ -37,8 +37,8 @@ sys.path.insert(0, str(ROOT))
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     spec = json.loads(Path(argv[0]).read_text())
-    steps = int(argv[1]) if len(argv) > 1 else 400
-    rounds = int(argv[2]) if len(argv) > 2 else 5
+    steps = int(argv[1]) if len(argv) > 1 else 20
+    rounds = int(argv[2]) if len(argv) > 2 else 100
     if len(argv) > 3:
         spec["fluid"]["coupling_interval"] = int(argv[3])
     from yade_scripts.yade_env import import_yade
@@ -67,48 +67,48 @@ def main(argv=None) -> int:
     solver.evaluate()
     c = solver.state
     args = (br.lo, br.box, br.periodic)
-    res = {"coupled": [], "sph_bare": [], "yade_bare": [], "ratio": [], "split": []}
+    wall = {"coupled": 0.0, "sph": 0.0, "yade": 0.0}
+    cpu = dict(wall)
     builds_c = builds_b = 0
+    br.reset_timers()
+    clock, cpu_clock = time.perf_counter, time.process_time
     for _ in range(rounds):
-        br.reset_timers()
         b0 = br.nlist.builds
-        t0 = time.perf_counter()
+        t0, c0 = clock(), cpu_clock()
         for _ in range(steps):
             st.step()
-        coupled = 1e3 * (time.perf_counter() - t0) / steps
+        t1, c1 = clock(), cpu_clock()
         builds_c += br.nlist.builds - b0
-        res["split"].append(br.cost_split())
         b0 = solver.neighbour_builds
-        t0 = time.perf_counter()
         for _ in range(steps * k):
             solver.evaluate()
             _kick_drift(c.kind, c.x, c.v, c.rho, solver.acc, solver.drho, solver.xdot, 1e-12,
                         True, *args)
-        sph = 1e3 * (time.perf_counter() - t0) / (steps * k)
+        t2, c2 = clock(), cpu_clock()
         builds_b += solver.neighbour_builds - b0
-        t0 = time.perf_counter()
         for _ in range(steps):
             O.step()
-        yade = 1e3 * (time.perf_counter() - t0) / steps
-        res["coupled"].append(coupled)
-        res["sph_bare"].append(sph)
-        res["yade_bare"].append(yade)
-        res["ratio"].append(coupled / (k * sph + yade))
-    med = statistics.median
-    split = {key: med(r[key] for r in res["split"]) for key in res["split"][0]}
+        t3, c3 = clock(), cpu_clock()
+        for key, w, q in (("coupled", t1 - t0, c1 - c0), ("sph", t2 - t1, c2 - c1),
+                          ("yade", t3 - t2, c3 - c2)):
+            wall[key] += w
+            cpu[key] += q
+    n_int = rounds * steps
+    split = br.cost_split()
+    coupled, sph, yade = (1e3 * wall["coupled"] / n_int, 1e3 * wall["sph"] / (n_int * k),
+                          1e3 * wall["yade"] / n_int)
     out = {
         "interval": k, "steps": steps, "rounds": rounds,
-        "coupled_ms": med(res["coupled"]), "sph_bare_ms": med(res["sph_bare"]),
-        "yade_bare_ms": med(res["yade_bare"]), "coupled_over_bare": med(res["ratio"]),
-        "coupled_over_bare_rounds": res["ratio"],
+        "coupled_ms": coupled, "sph_bare_ms": sph, "yade_bare_ms": yade,
+        "coupled_over_bare": wall["coupled"] / (wall["sph"] + wall["yade"]),
+        "coupled_over_bare_cpu": cpu["coupled"] / (cpu["sph"] + cpu["yade"]),
+        "cpu_ms": {key: 1e3 * v / n_int for key, v in cpu.items()},
         "split_ms": split,
-        "exchange_handback_fraction": med(
-            (r["exchange"] + r["handback"]) / sum(r.values()) for r in res["split"]),
-        "sph_coupled_over_bare": med(r["sph"] / (k * b) for r, b in
-                                     zip(res["split"], res["sph_bare"], strict=True)),
+        "exchange_handback_fraction": (split["exchange"] + split["handback"])
+        / sum(split.values()),
+        "sph_coupled_over_bare": split["sph"] / (k * sph),
         "evaluations_per_fluid_step": {"coupled": 1, "bare": 1},
-        "neighbour_builds": {"coupled": builds_c, "bare": builds_b,
-                             "fluid_steps": rounds * steps * k},
+        "neighbour_builds": {"coupled": builds_c, "bare": builds_b, "fluid_steps": n_int * k},
         "particles_sph": int(br.n_own), "particles_dem": len(st.bids),
         "coupled_bodies": int(br.m_band), "active_rows": int(n),
         "neighbours_mean": float(np.mean(br.nlist.nn[:n])),

@@ -67,8 +67,8 @@ rule ch6_coupling_benchmark:
         resolutions=CH6_BENCH[PRESET],
         intervals=CH6_INTERVALS[PRESET],
         quick_nx=RUNS[(CH6, "mu1000_s100")]["block"]["nx"],
-        bench_steps=300,
-        bench_rounds=7,
+        bench_steps=20,
+        bench_rounds=100,
         py=PY,
         work="results/benchmarks/coupling_runs",
     threads: 1

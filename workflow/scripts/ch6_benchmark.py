@@ -13,7 +13,8 @@ Rows (one run each through the runner, mu = 1000 Pa s, sigma_diff = 100 Pa):
 coupling interval (k fluid steps); ``per_fluid_step_ms`` = their sum / k. At the quick
 resolution, for every k, ``yade_scripts/bench_coupling.py`` times the coupled step, the bare
 SPH step and the bare YADE step of the same particles interleaved in one process (``bench_*``
-columns, medians over rounds; the cost targets are evaluated on these, because the run's
+columns, 100 finely interleaved rounds; the cost targets are evaluated on these: the fraction
+on the coupled step's own split, the 1.25 x ratio on process CPU time, because the run's
 timers and a separate bare benchmark see different load on the shared machine)."""
 
 import json
@@ -55,8 +56,9 @@ def bench(spec_path: Path, k: int) -> dict:
             "bench_sph_ms": s["sph"], "bench_handback_ms": s["handback"],
             "bench_band_ms": s["band"], "sph_bare_ms": r["sph_bare_ms"],
             "yade_bare_ms": r["yade_bare_ms"], "coupled_over_bare": r["coupled_over_bare"],
-            "coupled_over_bare_min_round": min(r["coupled_over_bare_rounds"]),
-            "coupled_over_bare_max_round": max(r["coupled_over_bare_rounds"]),
+            "coupled_over_bare_cpu": r["coupled_over_bare_cpu"],
+            "bench_coupled_cpu_ms": r["cpu_ms"]["coupled"], "sph_bare_cpu_ms": r["cpu_ms"]["sph"],
+            "yade_bare_cpu_ms": r["cpu_ms"]["yade"],
             "bench_exchange_handback_fraction": r["exchange_handback_fraction"],
             "sph_coupled_over_bare": r["sph_coupled_over_bare"],
             "neighbour_builds_coupled": r["neighbour_builds"]["coupled"],
@@ -100,6 +102,7 @@ frac = df["bench_exchange_handback_fraction"] if "bench_exchange_handback_fracti
     else pd.Series(dtype=float)
 df["target_exchange_handback_le_25pct"] = frac.fillna(
     df.get("exchange_handback_fraction", pd.Series(dtype=float))) <= 0.25
-if "coupled_over_bare" in df:
-    df["target_coupled_le_1.25_bare"] = df["coupled_over_bare"] <= 1.25
+if "coupled_over_bare_cpu" in df:
+    # on process CPU time (the wall-clock ratio is in coupled_over_bare)
+    df["target_coupled_le_1.25_bare"] = df["coupled_over_bare_cpu"] <= 1.25
 df.to_csv(sm.output[0], index=False)
