@@ -569,7 +569,8 @@ scenes:
 
   ch7_fidelity:
     # Issue 6 item 5 ("what quick loses"): the thesis's pinch-and-swell (c = 0.1, f = 0.015) and
-    # torn (c = 0.15, f = 0.01) cases of ch7_structure at the quick size, loaded 4x slower
+    # torn (c = 0.15, f = 0.01) cases of ch7_structure, and c = 0.01 (torn at quick,
+    # ch7_rotation c0.01_d10.s1), at the quick size, loaded 4x slower
     # (strain_rate 6.25e-5 instead of 2.5e-4, closer to the thesis's 4e-5; same mass scaling,
     # so 4x the steps). Compared with the ch7_structure quick runs in ch7_fidelity.csv; its own
     # target (ch7_fidelity), not part of the quick chapter budget (paper: one case, kept only
@@ -598,6 +599,8 @@ scenes:
     variants:
       c0.1_f0.015: {material: {cohesion: 0.1}, loading: {confining_stress: 0.015}}
       c0.15_f0.01: {material: {cohesion: 0.15}, loading: {confining_stress: 0.01}}
+      # a case that is torn at quick (= ch7_rotation c0.01_d10.s1, 4x slower)
+      c0.01_f0.01: {material: {cohesion: 0.01}, loading: {confining_stress: 0.01}}
 
   ch7_elastic:
     # Figs 7-17, 7-19: elastic (bonded) matrix, thesis appendix "ELASTIC SETUP": every disc

@@ -46,7 +46,7 @@ rule ch7_fidelity_table:
     input:
         fine=[f"results/tables/ch7/ch7_fidelity/{v}/summary.json"
               for v in CH7_VARIANTS["ch7_fidelity"]],
-        quick=[f"results/tables/ch7/ch7_structure/{v}/summary.json"
+        quick=[f"results/tables/ch7/{specs.CH7_FIDELITY[v]}/summary.json"
                for v in CH7_VARIANTS["ch7_fidelity"]],
     output:
         "results/tables/ch7_fidelity.csv",

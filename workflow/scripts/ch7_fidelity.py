@@ -1,7 +1,8 @@
 """Snakemake script: issue 6 item 5, what the quick preset loses. For each ch7_fidelity case
-(the thesis's pinch-and-swell c = 0.1 / f = 0.015 and torn c = 0.15 / f = 0.01), the quick
-run (ch7_structure) next to the same case loaded 4x slower (ch7_fidelity), with the claim
-metrics of both and the thesis's expected structure type."""
+(the thesis's pinch-and-swell c = 0.1 / f = 0.015 and torn c = 0.15 / f = 0.01, and
+c = 0.01 / f = 0.01, torn at quick), the quick run (workflow.specs.CH7_FIDELITY) next to the
+same case loaded 4x slower (ch7_fidelity), with the claim metrics of both and the thesis's
+expected structure type."""
 
 import json
 import sys
@@ -11,7 +12,8 @@ import pandas as pd
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 sys.stderr = open(sm.log[0], "w")
-EXPECTED = {"c0.1_f0.015": "pinch-and-swell", "c0.1_f0.01": "drawn", "c0.15_f0.01": "torn"}
+EXPECTED = {"c0.1_f0.015": "pinch-and-swell", "c0.1_f0.01": "drawn", "c0.15_f0.01": "torn",
+            "c0.01_f0.01": "(no thesis type; torn at quick)"}
 METRICS = ["structure", "n_blocks", "n_broken", "first_fracture_strain", "block_length_mean",
            "block_length_max", "min_thickness_ratio", "mean_angle_to_layer",
            "mean_angle_to_layer_crossing", "n_traces_crossing", "frac_tensile",
@@ -23,10 +25,11 @@ for kind, paths in (("quick", sm.input.quick), ("4x slower loading", sm.input.fi
         s = json.loads(Path(p).read_text())
         spec = json.loads((Path(p).parents[4] / "runs" / s["scene"] / s["variant"]
                            / "spec.json").read_text())
-        rows.append({"case": s["variant"], "run": kind, "scene": s["scene"],
+        case = f"c{s['cohesion']:g}_f{s['confining']:g}"
+        rows.append({"case": case, "run": kind, "scene": s["scene"], "variant": s["variant"],
                      "strain_rate": spec["loading"]["strain_rate"],
                      "density": spec["material"]["density"],
-                     "expected_structure": EXPECTED.get(s["variant"], ""),
+                     "expected_structure": EXPECTED.get(case, ""),
                      **{k: s.get(k) for k in METRICS}})
 pd.DataFrame(rows).sort_values(["case", "strain_rate"], ascending=[True, False]).to_csv(
     sm.output[0], index=False)
