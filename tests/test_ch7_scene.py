@@ -49,6 +49,21 @@ def test_ch7_schema_rejects_bad_dip():
         specs.validate_config(cfg)
 
 
+def test_ch7_matrix_keys_checked_before_any_run():
+    cfg = config()
+    cfg["scenes"]["ch7_double"]["presets"]["smoke"]["geometry"]["band_thickness"] = 1.0
+    with pytest.raises(specs.ConfigError, match="band_thickness"):
+        specs.validate_config(cfg)
+    cfg = config()
+    del cfg["scenes"]["ch7_elastic"]["base"]["material"]["matrix_cohesion"]
+    with pytest.raises(specs.ConfigError, match="matrix_cohesion"):
+        specs.validate_config(cfg)
+    cfg = config()
+    cfg["scenes"]["ch7_elastic"]["base"]["material"]["matrix"] = "plastic"
+    with pytest.raises(specs.ConfigError, match="matrix"):
+        specs.validate_config(cfg)
+
+
 def test_monotone_increasing_counts_nan_as_never():
     assert monotone_increasing([0.01, 0.02, np.nan])
     assert not monotone_increasing([0.02, 0.01, 0.03])

@@ -250,6 +250,8 @@ def resolve(config: dict, scene: str, variant: str, preset: str | None = None) -
             if k not in spec.get(block, {}):
                 raise ConfigError(f"{where}: missing key {block}.{k}")
     derive_steps(spec)
+    if sc["family"] == "boudinage_pure_shear":
+        check_ch7_matrix(spec, where)
     if "packing" not in required_keys(sc["family"]):
         return _finish(spec, scene, variant, preset, sc["family"], None, where)
     p = spec["packing"]
@@ -282,6 +284,20 @@ def resolve(config: dict, scene: str, variant: str, preset: str | None = None) -
         raise ConfigError(f"{where}: loading.t1 = {ld['t1']} must be >= loading.t0 = {ld['t0']}")
     return _finish(spec, scene, variant, preset, sc["family"],
                    packing_id(p, int(spec.get("seed", 1))), where)
+
+
+def check_ch7_matrix(spec: dict, where: str) -> None:
+    """Chapter 7 matrix types (yade_scripts/scenes_ch7.py): elastic and double need the
+    elastic matrix's bond cohesion; double needs a band thicker than the layer."""
+    m, g = spec["material"], spec["geometry"]
+    kind = m.get("matrix", "ductile")
+    if kind in ("elastic", "double") and "matrix_cohesion" not in m:
+        raise ConfigError(f"{where}: material.matrix = {kind} needs material.matrix_cohesion "
+                          "(>= 0, the elastic matrix's micro cohesion)")
+    if kind == "double" and not g.get("band_thickness", 0) > g["thickness"]:
+        raise ConfigError(f"{where}: material.matrix = double needs geometry.band_thickness "
+                          f"> geometry.thickness = {g['thickness']} (got "
+                          f"{g.get('band_thickness')})")
 
 
 def _finish(spec, scene, variant, preset, family, pid, where) -> dict:
