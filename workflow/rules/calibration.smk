@@ -32,8 +32,10 @@ rule calibration_viscous:
 
 
 # Experiment (docs/calibration.md): dashpot length (r1+r2)/2 (thesis text) vs r1+r2 (ESyS source,
-# default), preset's size, same seeds and rates. Its own target, not part of 'all'.
+# default), and micro-viscosity x4; preset's size, same seeds and rates. Its own target, not part
+# of 'all'.
 DASH_HALF = specs.preset_variants(config, "viscous_dashpot_half", PRESET)
+ALPHA_X4 = specs.preset_variants(config, "viscous_alpha_x4", PRESET)
 
 
 rule calibration_viscous_dashpot:
@@ -44,6 +46,9 @@ rule calibration_viscous_dashpot:
         exp_specs=specs.scene_run_files("viscous_dashpot_half", DASH_HALF, "spec.json"),
         exp_metas=specs.scene_run_files("viscous_dashpot_half", DASH_HALF, "meta.json"),
         exp_series=specs.scene_run_files("viscous_dashpot_half", DASH_HALF, "timeseries.csv"),
+        x4_specs=specs.scene_run_files("viscous_alpha_x4", ALPHA_X4, "spec.json"),
+        x4_metas=specs.scene_run_files("viscous_alpha_x4", ALPHA_X4, "meta.json"),
+        x4_series=specs.scene_run_files("viscous_alpha_x4", ALPHA_X4, "timeseries.csv"),
     output:
         "results/calibration/viscous_dashpot_experiment.csv",
     log:

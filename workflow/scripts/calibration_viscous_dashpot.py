@@ -1,6 +1,8 @@
-"""Snakemake script: the dashpot-length experiment (docs/calibration.md) -> macroscopic
-viscosity with D = r1 + r2 (ESyS LinearDashpot source, our default) and D = (r1 + r2) / 2 (the
-thesis's text), same packings, rates and seeds, at the experiment's sample width."""
+"""Snakemake script: the dashpot experiment (docs/calibration.md) -> macroscopic viscosity with
+D = r1 + r2 (ESyS LinearDashpot source, our default), D = (r1 + r2) / 2 (the thesis's text) and
+with the micro-viscosity x4, same packings, rates and seeds, at the experiment's sample width.
+``alpha_effective`` = alpha x D / (r1 + r2): if the dashpot set the slope, slope / alpha_effective
+would be the same in every row."""
 
 import json
 import sys
@@ -20,13 +22,17 @@ def load(specs, metas, series):
 
 
 ref = load(sm.input.ref_specs, sm.input.ref_metas, sm.input.ref_series)
-exp = load(sm.input.exp_specs, sm.input.exp_metas, sm.input.exp_series)
-ref = ref[ref["width"] == exp["width"].iloc[0]]  # the reference runs of the same size
+half = load(sm.input.exp_specs, sm.input.exp_metas, sm.input.exp_series)
+x4 = load(sm.input.x4_specs, sm.input.x4_metas, sm.input.x4_series)
+ref = ref[ref["width"] == half["width"].iloc[0]]  # the reference runs of the same size
 out = []
-for label, runs in (("r1+r2", ref), ("(r1+r2)/2", exp)):
+for label, runs in (("r1+r2", ref), ("(r1+r2)/2", half), ("r1+r2", x4)):
     rows, _ = calibration_rows(runs)
+    alpha = float(runs["viscosity_micro"].iloc[0])
     rows.insert(1, "dashpot_length", label)
-    rows.insert(2, "width", float(runs["width"].iloc[0]))
+    rows.insert(2, "alpha", alpha)
+    rows.insert(3, "alpha_effective", alpha * (0.5 if label == "(r1+r2)/2" else 1.0))
+    rows.insert(4, "width", float(runs["width"].iloc[0]))
     rows["wall_s_per_run_mean"] = float(runs["wall_s"].mean())
     out.append(rows)
 pd.concat(out).to_csv(sm.output[0], index=False)
