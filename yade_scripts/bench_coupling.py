@@ -13,7 +13,7 @@ machine hits all three alike); each round times, back to back:
   evaluation (``Solver.evaluate``: neighbour update + all passes) + the leapfrog kick of the
   coupled path per step, i.e. the same work per fluid step as the coupled SPH part;
 * ``steps`` bare ``O.step()`` of the same YADE scene (the permanent forces as left by the last
-  coupled step; no Python in between).
+  coupled step; no Python in between); the bodies' states are restored afterwards.
 
 Reported: mean wall ms of each, the ratio coupled / (k x bare SPH + bare YADE) from the summed
 wall times and from the summed process CPU times (``coupled_over_bare_cpu``: insensitive to
@@ -45,7 +45,7 @@ def main(argv=None) -> int:
 
     import_yade(threads=1, pypi_vtk=False)
     import numba
-    from yade import O
+    from yade import O, Subdomain
 
     numba.set_num_threads(1)
     from sph_plugin.coupling import _kick_drift
@@ -67,6 +67,8 @@ def main(argv=None) -> int:
     solver.evaluate()
     c = solver.state
     args = (br.lo, br.box, br.periodic)
+    sd = Subdomain()
+    all_ids = list(range(len(O.bodies)))
     wall = {"coupled": 0.0, "sph": 0.0, "yade": 0.0}
     cpu = dict(wall)
     builds_c = builds_b = 0
@@ -86,9 +88,14 @@ def main(argv=None) -> int:
                         True, *args)
         t2, c2 = clock(), cpu_clock()
         builds_b += solver.neighbour_builds - b0
+        saved = sd.getStateValuesFromIds(all_ids)
+        t2, c2 = clock(), cpu_clock()
         for _ in range(steps):
             O.step()
         t3, c3 = clock(), cpu_clock()
+        # undo the bare steps (the bodies moved under the held permanent forces without the
+        # fluid's feedback; over many rounds that drift would wreck the coupled scene)
+        sd.setStateValuesFromIds(all_ids, saved)
         for key, w, q in (("coupled", t1 - t0, c1 - c0), ("sph", t2 - t1, c2 - c1),
                           ("yade", t3 - t2, c3 - c2)):
             wall[key] += w

@@ -25,7 +25,7 @@ SPH code (the imports are inside the functions that build the coupled scene).
   ``rate_factor x sigma_diff/(4 mu) x H0/2`` each, after a linear velocity ramp over
   ``ramp_strain``. Left and right walls are force-controlled: the force the fluid exerts on the
   top and bottom groups is recorded each step, sigma_yy = mean of the two / current width
-  (low-pass over ``filter_steps``), and the side walls push with
+  (low-pass over ``filter_steps`` fluid steps), and the side walls push with
   ``(sigma_yy - sigma_diff) x current height``, so that sigma_yy - sigma_xx = sigma_diff; the
   side group (mass x ``wall_mass_factor``) moves by Newton's law under that force and the SPH
   force on it.
@@ -204,7 +204,9 @@ class PureShearStepper:
         self.depth = float(info["depth"])
         self.v_wall = ld["rate_factor"] * plan["rate_yy"] * plan["height"] / 2.0
         self.ramp_t = ld["ramp_strain"] / (2.0 * plan["rate_yy"])
-        self.alpha = 1.0 / ld["filter_steps"]
+        # low-pass of the measured sigma_yy over filter_steps fluid steps (the same time constant
+        # for every coupling interval k; the filter is updated once per YADE step k dt)
+        self.alpha = min(1.0, self.interval / ld["filter_steps"])
         self.mass = float(info["boundary_mass"])
         self.bids = [int(i) for g in GROUPS for i in info["groups"][g]]
         self.gid = np.concatenate([np.full(len(info["groups"][g]), k, dtype=np.int64)
