@@ -185,14 +185,14 @@ def _channel(O, utils, nx, ny, top_vel, viscosity="morris"):
     return fluid, cfg, bottom, top, H, L
 
 
-def couette(nx=12, ny=16, u_top=0.01, t_over_tvisc=1.0, viscosity="morris"):
+def couette(nx=12, ny=16, u_top=0.01, t_over_tvisc=1.0, viscosity="morris", interval=1):
     yade, O, utils = _yade()
     _scene(O, yade)
     fluid, cfg, bottom, top, H, L = _channel(O, utils, nx, ny, (u_top, 0.0, 0.0), viscosity)
     br = CouplingBridge(O, fluid, cfg, bottom + top, coupling="sph", depth=DX, band_every=20,
-                        flow_speed=u_top)
+                        flow_speed=u_top, interval=int(interval))
     nu = MU / RHO0
-    steps = int(np.ceil(t_over_tvisc * H * H / nu / br.dt))
+    steps = int(np.ceil(t_over_tvisc * H * H / nu / br.dt_dem))
     t0 = time.perf_counter()
     br.run(steps)
     wall = time.perf_counter() - t0
@@ -206,7 +206,7 @@ def couette(nx=12, ny=16, u_top=0.01, t_over_tvisc=1.0, viscosity="morris"):
         u_ref = u_top * y[sel].mean() / H
         err.append(abs(u[sel].mean() - u_ref) / u_top)
     return {
-        "steps": steps, "dt": br.dt, "wall_s": wall, "band": br.m_band,
+        "steps": steps, "interval": br.interval, "dt": br.dt, "wall_s": wall, "band": br.m_band,
         "particles_sph": int(f.size), "max_rel_error": float(max(err)),
         "row_errors": [float(e) for e in err], "cost_ms": br.cost_split(),
         "max_abs_uy": float(np.abs(br.state.v[f, 1]).max() / u_top),

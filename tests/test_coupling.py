@@ -54,7 +54,9 @@ def test_piston_pressure_matches_tait():
     assert r["p_piston_spread"] < 0.01
 
 
-def test_couette_linear_profile():
-    r = run_case("couette")
+@pytest.mark.parametrize("interval", [1, 4])
+def test_couette_linear_profile(interval):
+    r = run_case("couette", interval=interval)
+    assert r["interval"] == interval
     assert r["max_rel_error"] < 0.02, r
     assert r["max_abs_uy"] < 0.01
