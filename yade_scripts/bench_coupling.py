@@ -8,10 +8,12 @@ machine hits all three alike); each round times, back to back:
 
 * ``steps`` coupled steps (one coupling interval each: k fluid steps + one YADE step), split
   into band / exchange / sph / handback / yade by the bridge's timers (wall clock);
-* ``steps x k`` bare SPH steps: the stand-alone ``sph_plugin`` Solver on a copy of the coupled
-  run's active particles (fluid + the band as virtual rows, same neighbour lists), one force
-  evaluation (``Solver.evaluate``: neighbour update + all passes) + the leapfrog kick of the
-  coupled path per step, i.e. the same work per fluid step as the coupled SPH part;
+* ``steps x k`` bare SPH steps, the reference of the cost target: the coupled path's own SPH
+  work on its own arrays (``CouplingBridge.rates()``: neighbour update + all passes, and the
+  same leapfrog kick), without exchange, hand-back and YADE; the fluid state is put back after;
+* ``steps x k`` steps of the stand-alone ``sph_plugin`` Solver on a copy of the same particles
+  (fluid + the band as virtual rows), ``Solver.evaluate()`` + the kick per step from Python
+  (``sph_bare_solver_ms``; what the earlier benchmark used);
 * ``steps`` bare ``O.step()`` of the same YADE scene (the permanent forces as left by the last
   coupled step; no Python in between); the bodies' states are restored afterwards.
 
@@ -67,9 +69,10 @@ def main(argv=None) -> int:
     solver.evaluate()
     c = solver.state
     args = (br.lo, br.box, br.periodic)
+    a = br._v
     sd = Subdomain()
     all_ids = list(range(len(O.bodies)))
-    wall = {"coupled": 0.0, "sph": 0.0, "yade": 0.0}
+    wall = {"coupled": 0.0, "sph_solver": 0.0, "sph": 0.0, "yade": 0.0}
     cpu = dict(wall)
     builds_c = builds_b = 0
     br.reset_timers()
@@ -87,17 +90,30 @@ def main(argv=None) -> int:
             _kick_drift(c.kind, c.x, c.v, c.rho, solver.acc, solver.drho, solver.xdot, 1e-12,
                         True, *args)
         t2, c2 = clock(), cpu_clock()
+        # the coupled path's own SPH work on its own arrays (bridge.rates + the same kick),
+        # without exchange, hand-back and YADE; the fluid state and timers are put back after
+        keep = [arr.copy() for arr in (a["x"], a["v"], a["rho"])]
+        timers = dict(br.timers)
+        t2, c2 = clock(), cpu_clock()
+        for _ in range(steps * k):
+            br.rates()
+            _kick_drift(a["kind"], a["x"], a["v"], a["rho"], a["acc"], a["drho"], a["xdot"],
+                        br.dt, True, *args)
+        t2b, c2b = clock(), cpu_clock()
+        for arr, old in zip((a["x"], a["v"], a["rho"]), keep, strict=True):
+            arr[:] = old
+        br.timers = timers
         builds_b += solver.neighbour_builds - b0
         saved = sd.getStateValuesFromIds(all_ids)
-        t2, c2 = clock(), cpu_clock()
+        t2y, c2y = clock(), cpu_clock()
         for _ in range(steps):
             O.step()
         t3, c3 = clock(), cpu_clock()
         # undo the bare steps (the bodies moved under the held permanent forces without the
         # fluid's feedback; over many rounds that drift would wreck the coupled scene)
         sd.setStateValuesFromIds(all_ids, saved)
-        for key, w, q in (("coupled", t1 - t0, c1 - c0), ("sph", t2 - t1, c2 - c1),
-                          ("yade", t3 - t2, c3 - c2)):
+        for key, w, q in (("coupled", t1 - t0, c1 - c0), ("sph_solver", t2 - t1, c2 - c1),
+                          ("sph", t2b - t2, c2b - c2), ("yade", t3 - t2y, c3 - c2y)):
             wall[key] += w
             cpu[key] += q
     n_int = rounds * steps
@@ -107,9 +123,12 @@ def main(argv=None) -> int:
     out = {
         "interval": k, "steps": steps, "rounds": rounds,
         "coupled_ms": coupled, "sph_bare_ms": sph, "yade_bare_ms": yade,
+        "sph_bare_solver_ms": 1e3 * wall["sph_solver"] / (n_int * k),
+        "coupled_over_bare_solver_cpu": cpu["coupled"] / (cpu["sph_solver"] + cpu["yade"]),
         "coupled_over_bare": wall["coupled"] / (wall["sph"] + wall["yade"]),
         "coupled_over_bare_cpu": cpu["coupled"] / (cpu["sph"] + cpu["yade"]),
-        "cpu_ms": {key: 1e3 * v / n_int for key, v in cpu.items()},
+        "cpu_ms": {key: 1e3 * v / n_int / (k if key.startswith("sph") else 1)
+                   for key, v in cpu.items()},
         "split_ms": split,
         "exchange_handback_fraction": (split["exchange"] + split["handback"])
         / sum(split.values()),

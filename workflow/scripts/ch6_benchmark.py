@@ -14,8 +14,9 @@ coupling interval (k fluid steps); ``per_fluid_step_ms`` = their sum / k. At the
 resolution, for every k, ``yade_scripts/bench_coupling.py`` times the coupled step, the bare
 SPH step and the bare YADE step of the same particles interleaved in one process (``bench_*``
 columns, 100 finely interleaved rounds; the cost targets are evaluated on these: the fraction
-on the coupled step's own split, the 1.25 x ratio on process CPU time, because the run's
-timers and a separate bare benchmark see different load on the shared machine)."""
+on the coupled step's own split, the 1.25 x ratio on process CPU time against the coupled
+path's own SPH work, because the run's timers and a separate bare benchmark see different load
+on the shared machine)."""
 
 import json
 import math
@@ -59,6 +60,9 @@ def bench(spec_path: Path, k: int) -> dict:
             "coupled_over_bare_cpu": r["coupled_over_bare_cpu"],
             "bench_coupled_cpu_ms": r["cpu_ms"]["coupled"], "sph_bare_cpu_ms": r["cpu_ms"]["sph"],
             "yade_bare_cpu_ms": r["cpu_ms"]["yade"],
+            "sph_bare_solver_ms": r["sph_bare_solver_ms"],
+            "sph_bare_solver_cpu_ms": r["cpu_ms"]["sph_solver"],
+            "coupled_over_bare_solver_cpu": r["coupled_over_bare_solver_cpu"],
             "bench_exchange_handback_fraction": r["exchange_handback_fraction"],
             "sph_coupled_over_bare": r["sph_coupled_over_bare"],
             "neighbour_builds_coupled": r["neighbour_builds"]["coupled"],
@@ -98,11 +102,14 @@ if len(k1) and "viscosity_measured" in df:
     v1 = float(k1["viscosity_measured"].iloc[0])
     df["viscosity_shift_vs_k1"] = df["viscosity_measured"] / v1 - 1.0
     df.loc[df["resolution"] != quick, "viscosity_shift_vs_k1"] = float("nan")
-frac = df["bench_exchange_handback_fraction"] if "bench_exchange_handback_fraction" in df \
-    else pd.Series(dtype=float)
-df["target_exchange_handback_le_25pct"] = frac.fillna(
-    df.get("exchange_handback_fraction", pd.Series(dtype=float))) <= 0.25
+# targets where measured (empty otherwise): the fraction from the interleaved benchmark where it
+# ran, else from the run's own timers; the ratio on process CPU time against the coupled path's
+# own SPH work (wall-clock ratio in coupled_over_bare, against the stand-alone Solver call in
+# coupled_over_bare_solver_cpu)
+frac = df.get("bench_exchange_handback_fraction", pd.Series(float("nan"), index=df.index))
+frac = frac.fillna(df.get("exchange_handback_fraction", pd.Series(float("nan"), index=df.index)))
+df["target_exchange_handback_le_25pct"] = (frac <= 0.25).where(frac.notna())
 if "coupled_over_bare_cpu" in df:
-    # on process CPU time (the wall-clock ratio is in coupled_over_bare)
-    df["target_coupled_le_1.25_bare"] = df["coupled_over_bare_cpu"] <= 1.25
+    r = df["coupled_over_bare_cpu"]
+    df["target_coupled_le_1.25_bare"] = (r <= 1.25).where(r.notna())
 df.to_csv(sm.output[0], index=False)
