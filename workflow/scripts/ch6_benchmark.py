@@ -101,7 +101,7 @@ k1 = df[(df["case"] == f"res{quick}")]
 if len(k1) and "viscosity_measured" in df:
     v1 = float(k1["viscosity_measured"].iloc[0])
     df["viscosity_shift_vs_k1"] = df["viscosity_measured"] / v1 - 1.0
-    df.loc[df["resolution"] != quick, "viscosity_shift_vs_k1"] = float("nan")
+    df.loc[~df["case"].str.startswith(f"res{quick}"), "viscosity_shift_vs_k1"] = float("nan")
 # targets where measured (empty otherwise): the fraction from the interleaved benchmark where it
 # ran, else from the run's own timers; the ratio on process CPU time against the coupled path's
 # own SPH work (wall-clock ratio in coupled_over_bare, against the stand-alone Solver call in
