@@ -366,6 +366,41 @@ scenes:
       seed3_s0.01: {seed: 3, loading: {confining_stress: 0.01}}
       seed3_s0.02: {seed: 3, loading: {confining_stress: 0.02}}
 
+  # Experiment 2 (docs/calibration.md): bending/twisting moments of every contact, bonds
+  # included, limited plastically to eta_roll min(r1, r2) |Fn| (YADE etaRoll = etaTwist = 0.1,
+  # incremental moment form), against unlimited moments (the default). Its own target
+  # results/calibration/bonded_etaroll_experiment.csv, not part of 'all'.
+  bonded_etaroll_tension:
+    family: bonded_tension
+    base:
+      <<: *bonded_base
+      material: {<<: *bonded_material, eta_roll: 0.1}
+    presets: *tension_presets
+    preset_variants:
+      smoke: [seed1]
+    variants:
+      seed1: {seed: 1}
+      seed2: {seed: 2}
+      seed3: {seed: 3}
+  bonded_etaroll_biaxial:
+    family: bonded_biaxial
+    base:
+      <<: *biaxial_base
+      material: {<<: *bonded_material, eta_roll: 0.1}
+    presets: *biaxial_presets
+    preset_variants:
+      smoke: [seed1_s0, seed1_s0.01, seed1_s0.02]
+    variants:
+      seed1_s0: {seed: 1, loading: {confining_stress: 0.0}}
+      seed1_s0.01: {seed: 1, loading: {confining_stress: 0.01}}
+      seed1_s0.02: {seed: 1, loading: {confining_stress: 0.02}}
+      seed2_s0: {seed: 2, loading: {confining_stress: 0.0}}
+      seed2_s0.01: {seed: 2, loading: {confining_stress: 0.01}}
+      seed2_s0.02: {seed: 2, loading: {confining_stress: 0.02}}
+      seed3_s0: {seed: 3, loading: {confining_stress: 0.0}}
+      seed3_s0.01: {seed: 3, loading: {confining_stress: 0.01}}
+      seed3_s0.02: {seed: 3, loading: {confining_stress: 0.02}}
+
   # Issue 5 / thesis 6.3 (Figs 6-4 .. 6-7): pure shear of a viscous SPH block driven by DEM
   # boundary layers (SPH-type coupling). Top/bottom walls displacement-controlled (ramp), side
   # walls force-controlled so that sigma_yy - sigma_xx = differential_stress. SI units. The

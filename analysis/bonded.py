@@ -71,6 +71,7 @@ def run_row(spec: dict, meta: dict, ts: pd.DataFrame, kind: str) -> tuple[dict, 
            "preset": spec["preset"], "seed": spec["seed"],
            "cohesion_micro": spec["material"]["cohesion"],
            "rolling_resistance": spec["material"].get("rolling_resistance", "all_contacts"),
+           "eta_roll": spec["material"].get("eta_roll", float("nan")),
            "confining_stress": spec["loading"].get("confining_stress", 0.0),
            "n_particles": meta.get("n_particles"), "wall_s": meta.get("wall_s"),
            "width": spec["packing"]["width"], **peak(c)}

@@ -430,6 +430,35 @@ def case_shear_walls():
     return out
 
 
+def case_eta_roll():
+    """A pressed bonded pair rolled without slip with eta_roll = 0.1 (incremental moments): the
+    bending moment grows elastically, then stays at the plastic limit; reported with |Fn|."""
+    O.reset()
+    E, nu, C, tphi, eta = 1.0, 0.3, 0.01, 0.6, 0.1
+    ra, rb, w = 0.5, 0.3, 0.01
+    bm = mat.bonded_material(O, E, nu, 1.0, C, tphi, eta_roll=eta)
+    a = _disc(0.0, 0.0, ra, bm)
+    b = _disc(0.78, 0.0, rb, bm)
+    O.engines = mat.bonded_engines(1.1, 0.0, incremental_moments=True)
+    O.dt = 1e-3
+    O.step()
+    mat.finish_bonding(O, {"young": E, "poisson": nu, "cohesion": C, "tan_phi": tphi})
+    for i in (a, b):
+        O.bodies[i].state.blockedDOFs = "xyzXYZ"
+        O.bodies[i].state.vel = (0, 0, 0)
+    O.bodies[a].state.angVel = (0, 0, w)
+    O.bodies[b].state.angVel = (0, 0, -w * ra / rb)
+    moments = []
+    for _ in range(300):
+        O.step()
+        ph = O.interactions[a, b].phys
+        moments.append(float(ph.moment_bending.norm()))
+    ph = O.interactions[a, b].phys
+    return {"moments": moments, "fn": float(ph.normalForce.norm()), "eta": eta,
+            "r_min": min(ra, rb), "kr": float(ph.kr), "max_roll_pl": float(ph.maxRollPl),
+            "broken": bool(ph.cohesionBroken), "dtheta": w * (1 + ra / rb) * O.dt}
+
+
 def case_walls():
     """DisplacementWall ramp, ForceWall acceleration and force * length, BoundRow bonded and
     soft, RotatingWall angle."""

@@ -114,6 +114,21 @@ def test_rolling_resistance_bonds_only_drops_moments_after_break():
     with pytest.raises(ValueError, match="material.rolling_resistance"):
         moment_law_everywhere("some_contacts")
 
+
+@pytest.mark.yade
+def test_eta_roll_limits_the_bond_moment():
+    """material.eta_roll: rolling without slip, the bending moment grows by kr d(theta) per step
+    and then stays at YADE's plastic limit eta_roll min(r1, r2) |Fn| (the bond stays intact)."""
+    r = run_case("eta_roll")
+    m = np.array(r["moments"])
+    step = r["kr"] * r["dtheta"]
+    assert m[0] == pytest.approx(step, rel=1e-6)
+    assert m[1] == pytest.approx(2 * step, rel=1e-6)
+    limit = r["eta"] * r["r_min"] * r["fn"]
+    assert m[-1] == pytest.approx(limit, rel=1e-6)
+    assert m.max() <= limit * (1 + 1e-9)
+    assert not r["broken"]
+
 @pytest.mark.yade
 def test_time_step_above_critical_is_refused(small_packing, tmp_path):
     from conftest import run_scene, small_spec

@@ -38,20 +38,26 @@ import math
 
 
 def bonded_material(O, young: float, poisson: float, density: float, cohesion: float,
-                    tan_phi: float, label: str = "bonded"):
+                    tan_phi: float, label: str = "bonded", eta_roll: float | None = None):
     """Append a cohesive CohFrictMat; ``cohesion`` is the micro cohesion C (stress units).
 
     Normal (tensile) strength C / tan(phi), as ESyS's BrittleBeam in 2D (F_n,max = pi C/tan phi).
+    ``eta_roll`` (dimensionless, optional; YADE's etaRoll = etaTwist): bending and twisting
+    moments of every contact, bonds included, limited plastically to eta_roll min(r1, r2) |Fn|
+    (YADE applies it correctly only with the incremental moment form: :func:`bonded_engines`
+    ``incremental_moments``); None keeps YADE's default -1 (elastic, unlimited).
     Returns the material id.
     """
     from yade.wrapper import CohFrictMat
 
+    extra = {} if eta_roll is None else {"etaRoll": float(eta_roll), "etaTwist": float(eta_roll)}
     return O.materials.append(
         CohFrictMat(
             young=young, poisson=poisson, density=density,
             frictionAngle=math.atan(tan_phi), isCohesive=True,
             normalCohesion=cohesion / max(tan_phi, 1e-12), shearCohesion=cohesion,
             momentRotationLaw=True, fragile=True, alphaKr=1.0, alphaKtw=1.0, label=label,
+            **extra,
         )
     )
 
@@ -381,12 +387,14 @@ def moment_law_everywhere(rolling_resistance: str = "all_contacts") -> bool:
 
 
 def bonded_engines(detection_factor: float, damping: float, extra=(),
-                   rolling_resistance: str = "all_contacts"):
+                   rolling_resistance: str = "all_contacts", incremental_moments: bool = False):
     """Engine list for bonded discs between Box walls, driven by a Python loop around O.step().
 
     ``detection_factor`` > 1 bonds neighbours within that fraction of their radii at the first
     step; :func:`finish_bonding` resets it to 1 afterwards. ``rolling_resistance``: which
-    contacts carry bending/twisting moments (:data:`ROLLING_RESISTANCE`).
+    contacts carry bending/twisting moments (:data:`ROLLING_RESISTANCE`). ``incremental_moments``:
+    YADE's useIncrementalForm (moments from relative angular velocity increments; needed for a
+    finite etaRoll, :func:`bonded_material`).
     """
     from yade.wrapper import (
         Bo1_Box_Aabb,
@@ -414,7 +422,7 @@ def bonded_engines(detection_factor: float, damping: float, extra=(),
                                                       label="ip2coh")],
             [Law2_ScGeom6D_CohFrictPhys_CohesionMoment(
                 always_use_moment_law=moment_law_everywhere(rolling_resistance),
-                label="law2coh")],
+                useIncrementalForm=bool(incremental_moments), label="law2coh")],
         ),
         *extra,
         NewtonIntegrator(damping=damping, label="newton"),

@@ -125,13 +125,15 @@ def _bonded_setup(spec, O, packing):
     from yade import utils
 
     m = spec["material"]
+    eta = m.get("eta_roll")  # None: unlimited moments (YADE default)
     bmat = mat.bonded_material(O, m["young"], m["poisson"], m["density"], m["cohesion"],
-                               m["tan_phi"])
+                               m["tan_phi"], eta_roll=eta)
     wmat = mat.wall_material(O, m["young"] * m.get("wall_young_factor", 1.0))
     pids = _particles(O, packing, bmat, m["density"])
     O.engines = mat.bonded_engines(m["bond_detection_factor"], spec["run"]["newton_damping"],
                                    rolling_resistance=m.get("rolling_resistance",
-                                                            "all_contacts"))
+                                                            "all_contacts"),
+                                   incremental_moments=eta is not None)
     beam = m.get("bond_model", "yade_scaled") == "brittle_beam"
     if beam:
         crit = mat.brittle_beam_critical_dt(packing["pos"], packing["radius"], m["density"],

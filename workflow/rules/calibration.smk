@@ -122,6 +122,39 @@ rule calibration_bonded_rolling:
         "../scripts/calibration_bonded_rolling.py"
 
 
+# Experiment 2 (docs/calibration.md): moments of every contact limited by material.eta_roll
+# (YADE etaRoll, incremental moments) vs unlimited (default). Same script; not part of 'all'.
+ETA_T = specs.preset_variants(config, "bonded_etaroll_tension", PRESET)
+ETA_B = specs.preset_variants(config, "bonded_etaroll_biaxial", PRESET)
+
+
+rule calibration_bonded_etaroll:
+    input:
+        ref_t_specs=specs.scene_run_files("bonded_calibration_tension", CAL_T, "spec.json"),
+        ref_t_metas=specs.scene_run_files("bonded_calibration_tension", CAL_T, "meta.json"),
+        ref_t_series=specs.scene_run_files("bonded_calibration_tension", CAL_T, "timeseries.csv"),
+        ref_b_specs=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "spec.json"),
+        ref_b_metas=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "meta.json"),
+        ref_b_series=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "timeseries.csv"),
+        exp_t_specs=specs.scene_run_files("bonded_etaroll_tension", ETA_T, "spec.json"),
+        exp_t_metas=specs.scene_run_files("bonded_etaroll_tension", ETA_T, "meta.json"),
+        exp_t_series=specs.scene_run_files("bonded_etaroll_tension", ETA_T, "timeseries.csv"),
+        exp_b_specs=specs.scene_run_files("bonded_etaroll_biaxial", ETA_B, "spec.json"),
+        exp_b_metas=specs.scene_run_files("bonded_etaroll_biaxial", ETA_B, "meta.json"),
+        exp_b_series=specs.scene_run_files("bonded_etaroll_biaxial", ETA_B, "timeseries.csv"),
+    output:
+        table="results/calibration/bonded_etaroll_experiment.csv",
+        runs="results/calibration/bonded_etaroll_runs.csv",
+        figure="results/calibration/fig_bonded_etaroll_experiment.png",
+    log:
+        "results/calibration/bonded_etaroll_experiment.log",
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/calibration_bonded_rolling.py"
+
+
 rule calibration_table:
     input:
         parts=["results/calibration/parts/viscous.csv", "results/calibration/parts/bonded.csv"],

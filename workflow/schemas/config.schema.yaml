@@ -130,6 +130,8 @@ $defs:
           bond_detection_factor: {type: number, minimum: 1.0, maximum: 1.5}
           rolling_resistance: {enum: [all_contacts, bonds_only],
                                description: "bonded: contacts with bending/twist moments"}
+          eta_roll: {type: number, minimum: 0, maximum: 10,
+                     description: "bonded: moments limited to eta_roll min(r1,r2) |Fn| (YADE etaRoll)"}
           wall_young_factor: {type: number, minimum: 1.0e-3, maximum: 1.0e6,
                               description: "wall Young's modulus / material young (bonded)"}
           layer_double: {type: boolean,

@@ -1,7 +1,8 @@
-"""Snakemake script: the rolling-resistance experiment (docs/calibration.md) -> the bonded
-calibration (tension + biaxial, Mohr-Coulomb fit per seed, mean +/- std over seeds) with
-moments on all contacts (the default) and on intact bonds only, same packings, confinements and
-seeds, at the experiment's sample width; table and a figure of both envelopes."""
+"""Snakemake script: the moment experiments (docs/calibration.md) -> the bonded calibration
+(tension + biaxial, Mohr-Coulomb fit per seed, mean +/- std over seeds) with the default
+(unlimited moments on all contacts) next to a variant (moments on intact bonds only, or moments
+limited by eta_roll), same packings, confinements and seeds, at the variant's sample width;
+table and a figure of both envelopes."""
 
 import json
 import sys
@@ -36,7 +37,8 @@ for t, b in sets.values():
     t, b = t[t["width"] == w], b[b["width"] == w]  # the reference runs of the same size
     rows = bonded_rows(t, b)
     rows.insert(1, "rolling_resistance", b["rolling_resistance"].iloc[0])
-    rows.insert(2, "width", w)
+    rows.insert(2, "eta_roll", float(b["eta_roll"].iloc[0]))
+    rows.insert(3, "width", w)
     rows["wall_s_per_run_mean"] = float(pd.concat([t, b])["wall_s"].mean())
     out.append(rows)
     peaks.append(b)
@@ -46,7 +48,8 @@ pd.concat(peaks).to_csv(sm.output.runs, index=False)
 fig, ax = plt.subplots(figsize=(5.5, 4))
 for b in peaks:
     ok = b[b["peak_reached"].astype(bool)]
-    label = b["rolling_resistance"].iloc[0]
+    eta = float(b["eta_roll"].iloc[0])
+    label = b["rolling_resistance"].iloc[0] + ("" if np.isnan(eta) else f", eta_roll {eta:g}")
     pts = ax.plot(ok["sigma_3_at_peak"], ok["peak_stress"], "o", ms=4, label=f"{label} peaks")
     f = mohr_coulomb_fit(ok["sigma_3_at_peak"], ok["peak_stress"])
     xs = np.linspace(0, ok["sigma_3_at_peak"].max() * 1.1, 10)
@@ -54,8 +57,7 @@ for b in peaks:
             label=f"{label}: pooled MC phi {f['phi_deg']:.1f} deg, c {f['cohesion']:.3g}")
 ax.set_xlabel("sigma_3 at peak")
 ax.set_ylabel("peak sigma_1")
-ax.set_title(f"bonded material: moments on all contacts vs intact bonds only (width {w:g})",
-             fontsize=8)
+ax.set_title(f"bonded material: contact-moment variants (width {w:g})", fontsize=8)
 ax.legend(fontsize=6)
 fig.tight_layout()
 fig.savefig(sm.output.figure, dpi=150)
