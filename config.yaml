@@ -195,6 +195,28 @@ scenes:
       r4.0e-4.s3: {seed: 3, loading: {strain_rate: 4.0e-4}}
       r8.0e-4.s3: {seed: 3, loading: {strain_rate: 8.0e-4}}
 
+  # Experiment (docs/calibration.md): disc density / 4 (inertial number / 2 at the same rate),
+  # same packings, rates and seeds: is the rate dependence inertial? Part of the dashpot target.
+  viscous_density_quarter:
+    family: viscous_pure_shear
+    base:
+      <<: *viscous_base
+      material: {<<: *viscous_material, density: 0.25}
+    presets: *viscous_presets
+    variants:
+      r1.0e-4.s1: {seed: 1, loading: {strain_rate: 1.0e-4}}
+      r2.0e-4.s1: {seed: 1, loading: {strain_rate: 2.0e-4}}
+      r4.0e-4.s1: {seed: 1, loading: {strain_rate: 4.0e-4}}
+      r8.0e-4.s1: {seed: 1, loading: {strain_rate: 8.0e-4}}
+      r1.0e-4.s2: {seed: 2, loading: {strain_rate: 1.0e-4}}
+      r2.0e-4.s2: {seed: 2, loading: {strain_rate: 2.0e-4}}
+      r4.0e-4.s2: {seed: 2, loading: {strain_rate: 4.0e-4}}
+      r8.0e-4.s2: {seed: 2, loading: {strain_rate: 8.0e-4}}
+      r1.0e-4.s3: {seed: 3, loading: {strain_rate: 1.0e-4}}
+      r2.0e-4.s3: {seed: 3, loading: {strain_rate: 2.0e-4}}
+      r4.0e-4.s3: {seed: 3, loading: {strain_rate: 4.0e-4}}
+      r8.0e-4.s3: {seed: 3, loading: {strain_rate: 8.0e-4}}
+
   # Issue 4 calibration: bonded BrittleBeam-analogue material. Uniaxial tension (rows bonded to
   # the walls) -> tensile strength, Young's modulus; biaxial compression at several confining
   # stresses -> peak sigma_1 vs sigma_3 -> Mohr-Coulomb cohesion and friction angle (thesis:
