@@ -85,6 +85,7 @@ def run_summary(spec: dict, meta: dict, ts: pd.DataFrame, window=STEADY_WINDOW) 
             "n_particles": meta.get("n_particles"),
             "viscosity_micro": spec["material"]["viscosity"],
             "dash_half": spec["material"].get("dash_half", False),
+            "density": spec["material"].get("density", 1.0),
             "confining_stress": spec["loading"]["confining_stress"],
             "imposed_rate": spec["loading"]["strain_rate"], **ss,
             "wall_s": meta.get("wall_s")}

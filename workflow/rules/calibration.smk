@@ -32,10 +32,11 @@ rule calibration_viscous:
 
 
 # Experiment (docs/calibration.md): dashpot length (r1+r2)/2 (thesis text) vs r1+r2 (ESyS source,
-# default), and micro-viscosity x4; preset's size, same seeds and rates. Its own target, not part
-# of 'all'.
+# default), micro-viscosity x4 and disc density / 4; preset's size, same seeds and rates. Its own
+# target, not part of 'all'.
 DASH_HALF = specs.preset_variants(config, "viscous_dashpot_half", PRESET)
 ALPHA_X4 = specs.preset_variants(config, "viscous_alpha_x4", PRESET)
+RHO_Q = specs.preset_variants(config, "viscous_density_quarter", PRESET)
 
 
 rule calibration_viscous_dashpot:
@@ -49,6 +50,9 @@ rule calibration_viscous_dashpot:
         x4_specs=specs.scene_run_files("viscous_alpha_x4", ALPHA_X4, "spec.json"),
         x4_metas=specs.scene_run_files("viscous_alpha_x4", ALPHA_X4, "meta.json"),
         x4_series=specs.scene_run_files("viscous_alpha_x4", ALPHA_X4, "timeseries.csv"),
+        rho_specs=specs.scene_run_files("viscous_density_quarter", RHO_Q, "spec.json"),
+        rho_metas=specs.scene_run_files("viscous_density_quarter", RHO_Q, "meta.json"),
+        rho_series=specs.scene_run_files("viscous_density_quarter", RHO_Q, "timeseries.csv"),
     output:
         "results/calibration/viscous_dashpot_experiment.csv",
     log:
