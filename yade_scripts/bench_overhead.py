@@ -67,7 +67,8 @@ def main(argv=None) -> int:
     ap.add_argument("--width", type=float, default=190.0)
     ap.add_argument("--height", type=float, default=120.0)
     ap.add_argument("--out", type=Path, required=True)
-    ap.add_argument("--variants", default="bare,step_loop,runner,runner_events_every_50,runner_scan_every_step,legacy")
+    ap.add_argument("--variants", default="bare,step_loop,runner,runner_events_every_50,"
+                    "runner_scan_every_step,legacy")
     ap.add_argument("--slow-variants", default="legacy_events_every_step",
                     help="run in the first round only (too slow to repeat)")
     ap.add_argument("--note", default="")

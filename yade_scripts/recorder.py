@@ -181,8 +181,8 @@ class Recorder:
         check, at most ``every`` late). Every ``every`` steps a backstop: the tensile check in any
         case (a tensile break in the same step as a new contact leaves the count unchanged),
         the shear check if a shear trigger is pending (a shear break of a bond in tension
-        dissipates nothing, but its pair is erased one step later: the count trigger). Counters (n_triggered,
-        n_trig_tensile, n_trig_shear, n_deferred) go to meta.json."""
+        dissipates nothing, but its pair is erased one step later: the count trigger).
+        Counters (n_triggered, n_trig_tensile, n_trig_shear, n_deferred) go to meta.json."""
         if not len(self._idx):
             return 0
         if not self.triggers:  # run.event_triggers false: a full scan every `every` steps only
