@@ -448,7 +448,11 @@ scenes:
         fluid: {reynolds: 0.04}
         loading: {final_strain: 0.06, filter_steps: 20}
         run: {record_every: 10, progress_seconds: 5}
-      quick: {}
+      # quick: the multi-rate scheme, 4 fluid steps per YADE step (docs/results/ch6_3.md:
+      # measured viscosity shift 2e-6 against k = 1, coupled step 1.16x the bare steps instead
+      # of 1.57x); paper keeps k = 1, the thesis's one time step for both sides
+      quick:
+        fluid: {coupling_interval: 4}
       paper:
         block: {nx: 30, ny: 35}
     preset_variants:

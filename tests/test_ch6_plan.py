@@ -36,6 +36,8 @@ def test_grids_stay_viscous_limited():
 
 def test_coupling_interval_plan_and_validation():
     s = _spec("mu1000_s100")
+    assert s["fluid"]["coupling_interval"] == 4  # the quick preset's multi-rate scheme
+    s["fluid"]["coupling_interval"] = 1
     p1 = specs.sph_pure_shear_plan(s)
     assert p1["interval"] == 1 and p1["fluid_steps"] == p1["steps"]
     s["fluid"]["coupling_interval"] = 4

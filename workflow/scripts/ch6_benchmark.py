@@ -33,12 +33,14 @@ sys.stderr = open(sm.log[0], "w")
 base = json.loads(Path(sm.input.spec).read_text())
 work = Path(sm.params.work)
 quick = sm.params.quick_nx
-cases = [(f"res{n}", {"block": {"nx": n, "ny": int(round(n * 2.0 / math.sqrt(3.0)))}})
+# k = 1 set explicitly: the preset may use another interval (quick: 4)
+cases = [(f"res{n}", {"block": {"nx": n, "ny": int(round(n * 2.0 / math.sqrt(3.0)))},
+                      "fluid": {"coupling_interval": 1}})
          for n in sm.params.resolutions]
 cases += [(f"res{quick}_k{k}", {"fluid": {"coupling_interval": k}})
           for k in sm.params.intervals if k != 1]
 re0 = base["fluid"]["reynolds"]
-cases.append((f"scaling_re{4 * re0:g}", {"fluid": {"reynolds": 4 * re0}}))
+cases.append((f"scaling_re{4 * re0:g}", {"fluid": {"reynolds": 4 * re0, "coupling_interval": 1}}))
 
 
 def bench(spec_path: Path, k: int) -> dict:

@@ -6,7 +6,7 @@ workflow's density scaling (block Reynolds number fixed), (b) at the thesis dens
 1000 kg/m^3 (no scaling), (c) at the fixed scaled density of the mu = 1000 Pa s,
 sigma_diff = 100 Pa case. A run either completes (its measured viscosity is reported) or is
 refused up front by the family (exit code 2: reason and the estimated number of steps) or
-stopped by a guard (exit 3)."""
+stopped by a guard (exit 3). The runs use the preset's coupling interval (quick: k = 4)."""
 
 import json
 import sys
@@ -35,5 +35,6 @@ for pname, mu, sd in points:
         spec = derive(base, o, name)
         r = run(sm.params.py, spec, work / name)
         rows.append({"case": name, "viscosity": mu, "sigma_diff": sd, "scaling": sname,
+                     "coupling_interval": int(spec["fluid"].get("coupling_interval", 1)),
                      **{k: v for k, v in r.items() if k != "meta"}})
 pd.DataFrame(rows).to_csv(sm.output[0], index=False)

@@ -20,6 +20,7 @@ for me, ts in zip(sm.input.metas, sm.input.series, strict=True):
                  "sigma_diff": spec["loading"]["differential_stress"],
                  "mean_stress_initial": spec["loading"]["mean_stress"], **s,
                  "viscosity_run": spec["loading"]["differential_stress"] / (2.0 * s["rate"]),
+                 "coupling_interval": int(spec["fluid"].get("coupling_interval", 1)),
                  "dt": meta["dt"], "steps": meta["steps"], "wall_s": meta["wall_s"],
                  "density": meta["sph_plan"]["rho"], "c0": meta["sph_plan"]["c0"],
                  "reynolds": meta["sph_plan"]["reynolds"],
