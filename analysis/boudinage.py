@@ -6,7 +6,8 @@ functions of the run's arrays/tables, model units, degrees).
   ``n_broken_matrix``; link 2.5 mean radii, at least 3 breaks per trace), angles to the layer
   (direction ``-dip``) and to sigma_1 (vertical: the confining walls; the side walls pull
   apart); ``*_crossing`` means over the traces crossing >= half the layer thickness
-  (:func:`analysis.fractures.crossing_traces`, the claims' metric; the unfiltered means kept);
+  (:func:`analysis.fractures.crossing_traces`); ``*_normals`` from each trace's bond normals
+  (``analysis.fractures`` item 5, the claims' metric; the PCA means kept as their own rows);
 - blocks: :func:`analysis.blocks.find_blocks` on the last snapshot (layer tag 1, min 5 discs),
   lengths along the initial layer direction, necks in the gaps;
 - rotation: the final blocks followed back through every snapshot
@@ -123,6 +124,8 @@ def run_summary(spec: dict, ts: pd.DataFrame, events: pd.DataFrame, snapshots: l
         "n_traces_crossing": int(len(cross)),
         "mean_angle_to_layer_crossing": mean_angle(cross, "angle_to_layer_deg"),
         "mean_angle_to_sigma1_crossing": mean_angle(cross, "angle_to_sigma1_deg"),
+        "mean_angle_to_layer_normals": mean_angle(traces, "angle_to_layer_normals_deg"),
+        "mean_angle_to_sigma1_normals": mean_angle(traces, "angle_to_sigma1_normals_deg"),
         "end_rotation_excess": end_excess,
         "frac_tensile": (float(np.average(traces["frac_tensile"], weights=traces["n_events"]))
                          if len(traces) else np.nan),

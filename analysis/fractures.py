@@ -28,7 +28,19 @@ Method:
    A trace that spans at least half the thickness is a crack *through* the layer, and its
    axis is the crack's. This is a definition of what a fracture is, fixed before it was
    applied to the claim runs; the unfiltered mean stays in the claims table as its own row.
-5. **Mode** from the fraction of the trace's events that are tensile: ``tensile`` if
+5. **Orientation from the bond normals** (``crack_normals_deg``, the ch. 7 claims' metric
+   since the quick chapter run): a broken bond's centre-to-centre normal ``(nx, ny)`` crosses
+   the crack, so the crack runs perpendicular to the axial mean of its bonds' normals
+   (:func:`analysis.geometry.axial_mean`, doubled angles; ``normal_coherence`` = the mean
+   resultant length R, 1 = all normals parallel). Unlike the PCA of the midpoints (item 2) it
+   does not depend on how the breaks are spread along a thin layer: the PCA axis of a trace
+   that runs through a 4-disc layer and then along its edge follows the edge, its bonds'
+   normals still point across the crack. Exact for tensile (mode I) breaks; for shear
+   breaks the normals are those of the sheared bonds (reported per trace with ``mode``).
+   Why it was added: the crossing filter of item 4 left the quick ductile runs at 66 +/- 23
+   deg to the layer, with the unfiltered 64 +/- 21, so the filter alone did not remove the
+   artefact; both are kept in the claims table.
+6. **Mode** from the fraction of the trace's events that are tensile: ``tensile`` if
    ``frac_tensile >= mode_split[1]`` (default 0.75), ``shear`` if ``<= mode_split[0]``
    (default 0.25), otherwise ``hybrid``.
 """
@@ -41,12 +53,13 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-from analysis.geometry import acute_angle, axial_diff, extent_along, principal_axis
+from analysis.geometry import acute_angle, axial_diff, axial_mean, extent_along, principal_axis
 
 TRACE_COLUMNS = [
     "trace", "n_events", "x", "y", "step_first", "step_last", "orientation_deg",
     "angle_to_layer_deg", "angle_to_layer_signed_deg", "angle_to_sigma1_deg", "length", "width",
-    "extent_across_layer", "frac_tensile", "mode",
+    "extent_across_layer", "crack_normals_deg", "normal_coherence",
+    "angle_to_layer_normals_deg", "angle_to_sigma1_normals_deg", "frac_tensile", "mode",
 ]
 
 
@@ -101,6 +114,8 @@ def trace_table(
     xy_all = events[["x", "y"]].to_numpy(dtype=float)
     tens_all = (events["mode"].astype(str).str.lower() == "tensile").to_numpy()
     steps_all = events["step"].to_numpy()
+    normal_all = np.degrees(np.arctan2(events["ny"].to_numpy(dtype=float),
+                                       events["nx"].to_numpy(dtype=float)))
     for lab in np.unique(labels):
         sel = labels == lab
         n = int(sel.sum())
@@ -112,6 +127,8 @@ def trace_table(
         wlo, whi = extent_along(xy, ang + 90.0) if n >= 2 else (0.0, 0.0)
         nlo, nhi = extent_along(xy, layer_angle_deg + 90.0)
         ft = float(tens_all[sel].mean())
+        n_axis, coh = axial_mean(normal_all[sel])
+        crack = float(np.mod(n_axis + 90.0, 180.0))
         rows.append(
             {
                 "trace": int(lab),
@@ -127,6 +144,10 @@ def trace_table(
                 "length": hi - lo,
                 "width": whi - wlo,
                 "extent_across_layer": nhi - nlo,
+                "crack_normals_deg": crack,
+                "normal_coherence": coh,
+                "angle_to_layer_normals_deg": float(acute_angle(crack, layer_angle_deg)),
+                "angle_to_sigma1_normals_deg": float(acute_angle(crack, sigma1_angle_deg)),
                 "frac_tensile": ft,
                 "mode": classify_mode(ft, mode_split),
             }

@@ -60,3 +60,15 @@ def extent_along(points: np.ndarray, direction_deg: float, radius=None) -> tuple
     s = np.asarray(points, dtype=float)[:, :2] @ unit(direction_deg)
     r = 0.0 if radius is None else np.asarray(radius, dtype=float)
     return float(np.min(s - r)), float(np.max(s + r))
+
+
+def axial_mean(angles_deg, weights=None) -> tuple[float, float]:
+    """Mean of axes (angles modulo 180) by doubling: ``(mean_deg in [0, 180), R)`` with R in
+    [0, 1] the mean resultant length of the doubled angles (1: all parallel, 0: no preferred
+    axis). NaN for no angles."""
+    a = np.radians(2.0 * np.asarray(angles_deg, dtype=float))
+    if a.size == 0:
+        return float("nan"), float("nan")
+    w = np.ones(a.size) if weights is None else np.asarray(weights, dtype=float)
+    c, s = np.average(np.cos(a), weights=w), np.average(np.sin(a), weights=w)
+    return float(axial_angle(0.5 * np.degrees(np.arctan2(s, c)))), float(np.hypot(c, s))

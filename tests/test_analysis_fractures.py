@@ -128,3 +128,35 @@ def test_layer_events_and_broken_count():
     lay = layer_events(ev, ids, tags, 1)
     assert lay["step"].tolist() == [10, 40]  # (1,2) and (2,5); (1,3), (3,4) involve matrix
     assert broken_count_at([0, 10, 35, 40, 100], lay["step"]).tolist() == [0, 1, 1, 2, 2]
+
+
+def test_axial_mean_wraps_and_measures_coherence():
+    from analysis.geometry import axial_mean
+
+    m, r = axial_mean([170.0, 10.0])
+    assert min(m, 180 - m) == pytest.approx(0.0, abs=1e-9)  # not 90: axes wrap at 180
+    assert r == pytest.approx(np.cos(np.radians(20.0)))
+    m, r = axial_mean([0.0, 90.0])
+    assert r == pytest.approx(0.0, abs=1e-12)
+
+
+def test_crack_orientation_from_bond_normals_ignores_the_midpoint_spread():
+    """Breaks whose midpoints spread along a -10 deg layer (PCA: 0 deg to the layer) but whose
+    bond normals lie along the layer +/- 20 deg (the bonds were pulled apart along the layer):
+    the crack they open runs across the layer (direction 80 deg): 90 deg to the layer, 10 deg
+    to a vertical sigma_1; the coherence is the mean cosine of the doubled deviations."""
+    lay = -10.0
+    u = np.array([np.cos(np.radians(lay)), np.sin(np.radians(lay))])
+    s = np.arange(12) * 0.4
+    dev = np.tile([-20.0, 20.0], 6)
+    nrm = np.radians(lay + dev)
+    ev = pd.DataFrame({"step": 1, "id1": range(12), "id2": range(100, 112),
+                       "x": s * u[0], "y": s * u[1], "nx": np.cos(nrm), "ny": np.sin(nrm),
+                       "mode": "tensile"})
+    _, tab = fracture_traces(ev, mean_radius=0.4, layer_angle_deg=lay, sigma1_angle_deg=90.0)
+    assert len(tab) == 1
+    t = tab.iloc[0]
+    assert t["angle_to_layer_deg"] == pytest.approx(0.0, abs=1e-6)  # PCA follows the spread
+    assert t["angle_to_layer_normals_deg"] == pytest.approx(90.0, abs=1e-6)
+    assert t["angle_to_sigma1_normals_deg"] == pytest.approx(10.0, abs=1e-6)
+    assert t["normal_coherence"] == pytest.approx(np.cos(np.radians(40.0)))

@@ -1,7 +1,7 @@
 """Snakemake script: Figs 7-16 / 7-17, orientation of the fracture traces (``params.column``:
-angle to the layer or to sigma_1; histogram over the given runs, event-weighted; all traces
-and the traces crossing >= half the layer thickness, analysis.fractures.crossing_traces) and
-the traces of one run."""
+angle to the layer or to sigma_1; histogram over the given runs, event-weighted: PCA of all
+traces, PCA of the traces crossing >= half the layer thickness, crack from the bond normals)
+and the broken bonds of one run."""
 
 import json
 import sys
@@ -24,14 +24,16 @@ for p in sm.input.traces:
         alls.append(t)
         cross.append(crossing_traces(t, thick))
 fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.4), gridspec_kw={"width_ratios": [1, 2]})
-for tabs, label, style in ((alls, "all traces", "step"), (cross, "crossing >= 1/2 thickness",
-                                                           "stepfilled")):
-    tr = pd.concat(tabs) if tabs else pd.DataFrame(columns=[col, "n_events"])
+ncol = col.replace("_deg", "_normals_deg")  # crack from the bond normals (claims' metric)
+for tabs, c, label, style in ((alls, col, "PCA, all traces", "step"),
+                              (cross, col, "PCA, crossing >= 1/2 thickness", "step"),
+                              (alls, ncol, "bond normals, all traces", "stepfilled")):
+    tr = pd.concat(tabs) if tabs else pd.DataFrame(columns=[c, "n_events"])
     if len(tr):
         w = tr["n_events"].astype(float)
-        mean = np.average(tr[col].astype(float), weights=w)
-        a1.hist(tr[col].astype(float), bins=np.arange(0, 91, 7.5), weights=w, histtype=style,
-                alpha=0.6, label=f"{label}: {len(tr)}, mean {mean:.1f}")
+        mean = np.average(tr[c].astype(float), weights=w)
+        a1.hist(tr[c].astype(float), bins=np.arange(0, 91, 7.5), weights=w, histtype=style,
+                alpha=0.5, label=f"{label}: {len(tr)}, mean {mean:.1f}")
 a1.legend(fontsize=6)
 a1.set_xlabel(sm.params.xlabel, fontsize=8)
 a1.set_ylabel("broken bonds")

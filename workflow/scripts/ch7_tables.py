@@ -164,14 +164,26 @@ claim("C7-fracture-normal-ductile-crossing", "7.3.2, Fig 7-16",
       "layer thickness (analysis.fractures.crossing_traces), mean +/- std over ductile runs",
       ms(fc["mean_angle_to_layer_crossing"]), "90 +/- 15",
       near(fc["mean_angle_to_layer_crossing"], 90.0, 15.0))
+fn = duct[duct["n_traces"] > 0]
+claim("C7-fracture-normal-ductile-normals", "7.3.2, Fig 7-16",
+      "in a ductile matrix the fractures are normal to the layer",
+      "event-weighted mean acute angle crack-layer per run, crack = perpendicular to the axial "
+      "mean of its broken bonds' normals (analysis.fractures item 5), mean +/- std over "
+      "ductile runs", ms(fn["mean_angle_to_layer_normals"]), "90 +/- 15",
+      near(fn["mean_angle_to_layer_normals"], 90.0, 15.0))
 el = runs[runs["scene"] == "ch7_elastic"]
 mx = runs[runs["scene"] == "ch7_matrix"]
 if len(el):
     dip = float(el["dip"].iloc[0])
     claim("C7-fracture-sigma1-elastic", "7.3.2, Fig 7-17, 7.5 (3)",
           f"in an elastic matrix (equal E) the fractures are parallel to sigma_1 (dip {dip:g})",
-          "event-weighted mean acute angle trace-sigma_1 (vertical) per run, crossing traces, "
-          "ch7_elastic runs (both cohesions, 3 seeds)",
+          "event-weighted mean acute angle crack-sigma_1 (vertical) per run, crack from the "
+          "bond normals, ch7_elastic runs (both cohesions, 3 seeds)",
+          ms(el["mean_angle_to_sigma1_normals"]), "0 +/- 15",
+          near(el["mean_angle_to_sigma1_normals"], 0.0, 15.0))
+    claim("C7-fracture-sigma1-elastic-crossing", "7.3.2, Fig 7-17",
+          "in an elastic matrix the fractures are parallel to sigma_1 (crossing-trace PCA)",
+          "event-weighted mean acute angle trace-sigma_1 per run, crossing traces",
           ms(el["mean_angle_to_sigma1_crossing"]), "0 +/- 15",
           near(el["mean_angle_to_sigma1_crossing"], 0.0, 15.0))
     claim("C7-fracture-sigma1-elastic-alltraces", "7.3.2, Fig 7-17",
@@ -179,19 +191,19 @@ if len(el):
           "event-weighted mean acute angle trace-sigma_1 per run, all traces",
           ms(el["mean_angle_to_sigma1"]), "0 +/- 15", near(el["mean_angle_to_sigma1"], 0.0, 15.0))
 if len(el) and len(mx):
-    a_el, a_mx = el["mean_angle_to_sigma1_crossing"], mx["mean_angle_to_sigma1_crossing"]
+    a_el, a_mx = el["mean_angle_to_sigma1_normals"], mx["mean_angle_to_sigma1_normals"]
     claim("C7-fracture-matrix-contrast", "7.3.2, Figs 7-16, 7-17, 7.4",
           "the matrix sets the fracture orientation: closer to sigma_1 in the elastic matrix "
           "than in the ductile one (same geometry, dip 30)",
-          "mean acute angle crossing trace-sigma_1: elastic vs ductile (ch7_matrix)",
+          "mean acute angle crack (bond normals)-sigma_1: elastic vs ductile (ch7_matrix)",
           f"elastic {ms(a_el)}; ductile {ms(a_mx)}", "elastic < ductile",
           np.nanmean(a_el) < np.nanmean(a_mx) if np.isfinite(a_el).any()
           and np.isfinite(a_mx).any() else False)
     claim("C7-fracture-normal-ductile-d30", "7.3.2, Fig 7-16",
           "in a ductile matrix the fractures are normal to the layer, at dip 30 too",
-          "mean acute angle crossing trace-layer, ch7_matrix (ductile, dip 30, 3 seeds)",
-          ms(mx["mean_angle_to_layer_crossing"]), "90 +/- 15",
-          near(mx["mean_angle_to_layer_crossing"], 90.0, 15.0))
+          "mean acute angle crack (bond normals)-layer, ch7_matrix (ductile, dip 30, 3 seeds)",
+          ms(mx["mean_angle_to_layer_normals"]), "90 +/- 15",
+          near(mx["mean_angle_to_layer_normals"], 90.0, 15.0))
 if len(el):
     g = el.groupby("cohesion")["first_fracture_strain"]
     claim("C7-first-fracture-elastic", "7.3.2, Fig 7-19",
