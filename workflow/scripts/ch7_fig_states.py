@@ -3,6 +3,7 @@ states of several runs side by side (``params.mode = final``) or the evolution o
 (``evolution``: snapshots at 1/4, 1/2, 3/4 and the end)."""
 
 import sys
+import textwrap
 
 from ch7_common import caption, draw_state, plt, snapshot, spec_of
 
@@ -22,6 +23,7 @@ for ax, (p, w) in zip(axes[:, 0], panels, strict=True):
              f"dip {spec['geometry']['dip']:g}, ends {spec['geometry']['ends']}, step "
              f"{snap['step']}")
     draw_state(ax, snap, spec, label)
-fig.suptitle(f"{sm.params.title}\n{caption(spec_of(metas[0]))}", fontsize=8)
+fig.suptitle(f"{sm.params.title}\n" + textwrap.fill(caption(spec_of(metas[0])), 110),
+             fontsize=8)
 fig.tight_layout()
 fig.savefig(sm.output[0], dpi=150)
