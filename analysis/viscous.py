@@ -110,7 +110,8 @@ def calibration_rows(runs: pd.DataFrame) -> tuple[pd.DataFrame, dict]:
                  "wall_s_total": float(g["wall_s"].sum())}
         for prop, key, thesis, note in (
             ("macro_viscosity", "slope", THESIS_MACRO_VISCOSITY[0],
-             "slope of sigma_diff vs d ln W/dt; thesis std 0.31"),
+             "slope of sigma_diff vs d ln W/dt; thesis std 0.31; not proportional to alpha "
+             "in this set-up (docs/calibration.md)"),
             ("newtonian_viscosity", "eta_newtonian", float("nan"), "slope / 4 (2D pure shear)"),
             ("rate_independent_stress", "intercept", float("nan"),
              f"intercept at confining {g['confining_stress'].iloc[0]:g}"),
