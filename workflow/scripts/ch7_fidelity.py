@@ -16,7 +16,8 @@ EXPECTED = {"c0.1_f0.015": "pinch-and-swell", "c0.1_f0.01": "drawn", "c0.15_f0.0
             "c0.01_f0.01": "(no thesis type; torn at quick)"}
 METRICS = ["structure", "n_blocks", "n_broken", "first_fracture_strain", "block_length_mean",
            "block_length_max", "min_thickness_ratio", "mean_angle_to_layer",
-           "mean_angle_to_layer_crossing", "n_traces_crossing", "frac_tensile",
+           "mean_angle_to_layer_crossing", "mean_angle_to_layer_normals", "n_traces_crossing",
+           "frac_tensile",
            "rotation_sign_fraction", "rotation_mean_sign", "s1_tail", "n_particles", "steps",
            "wall_s"]
 rows = []
