@@ -39,7 +39,7 @@ from analysis.fractures import (
     mean_angle,
 )
 from analysis.mohr import stresses_from_timeseries
-from analysis.rotation import fixed_set_rotation_series, sign_consistency
+from analysis.rotation import end_block_excess, fixed_set_rotation_series, sign_consistency
 from analysis.strain import wall_extension
 from analysis.structure import classify_structure
 
@@ -98,13 +98,9 @@ def run_summary(spec: dict, ts: pd.DataFrame, events: pd.DataFrame, snapshots: l
         np.zeros(len(ts)))
     ff = first_fracture_strain(ext, n_layer_broken, threshold=first_fracture_bonds)
     cross = crossing_traces(traces, thick0) if len(traces) else traces
-    if len(r_final) >= 3:
-        order = final_rot.sort_values("block")
-        r_abs, n_b = np.abs(order["rotation_deg"].to_numpy(float)), order["n"].to_numpy(float)
-        end_excess = float(0.5 * (r_abs[0] + r_abs[-1])
-                           - np.average(r_abs[1:-1], weights=n_b[1:-1]))
-    else:
-        end_excess = float("nan")
+    order = final_rot.sort_values("block") if len(r_final) else final_rot
+    end_excess = (end_block_excess(order["rotation_deg"], order["n"]) if len(r_final)
+                  else float("nan"))
     s = stresses_from_timeseries(ts)
     n_tail = max(1, int(tail * len(s)))
     lengths = blocks["length"].to_numpy(float) if len(blocks) else np.array([])

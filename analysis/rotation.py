@@ -196,3 +196,14 @@ def sign_consistency(rotations, sizes=None, tol: float = 0.0) -> dict:
         "majority_sign": int(np.sign(pos - neg)),
         "n": int(len(r)),
     }
+
+
+def end_block_excess(rotation_deg, sizes) -> float:
+    """Fig 7-22 boundary effect: mean |rotation| of the first and last block along the layer
+    minus the size-weighted mean |rotation| of the inner blocks (degrees; inputs ordered along
+    the layer). NaN with fewer than 3 blocks."""
+    r = np.abs(np.asarray(rotation_deg, dtype=float))
+    n = np.asarray(sizes, dtype=float)
+    if len(r) < 3:
+        return float("nan")
+    return float(0.5 * (r[0] + r[-1]) - np.average(r[1:-1], weights=n[1:-1]))

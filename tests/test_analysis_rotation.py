@@ -120,3 +120,11 @@ def test_match_blocks_overlap_counts():
     best, over = match_blocks([np.array([1, 2, 3]), np.array([7, 8])],
                               [np.array([8, 9]), np.array([2, 3, 7]), np.array([40])])
     assert best.tolist() == [1, 0, -1] and over.tolist() == [1, 2, 0]
+
+
+def test_end_block_excess():
+    from analysis.rotation import end_block_excess
+
+    # ends turn 6 and -4 deg (|.| mean 5), inner blocks 1 (n = 30) and -3 (n = 10): mean 1.5
+    assert end_block_excess([6.0, 1.0, -3.0, -4.0], [5, 30, 10, 5]) == pytest.approx(3.5)
+    assert np.isnan(end_block_excess([1.0, 2.0], [3, 3]))
