@@ -20,6 +20,9 @@ machine cannot fake, since both are timed in the same loop), full_scans, note. V
   from Python at all, before any of our work);
 - ``runner_events_every_50``: as runner with ``run.event_triggers: false`` (no per-step
   triggers; a full bond scan every 50 steps, events carry the step of that scan);
+- ``only_ctrl``, ``only_hooks``, ``only_watch``, ``only_record``: step_loop plus one part of
+  the runner's work (controllers; hooks = rotational damping; ``Recorder.watch`` every step;
+  time series + guards every 50 steps), to attribute the overhead;
 - ``runner_scan_every_step``: as runner with a full (vectorised) bond scan after every step;
 - ``legacy``: the previous runner (commit 47d21b5): rotational damping every 10 steps, Python
   loop over the bonds every 50 steps;
@@ -116,20 +119,27 @@ def main(argv=None) -> int:
     in_step = [0.0]  # seconds inside O.step() of the current round (the rest is ours)
     clock = time.perf_counter
 
-    def ours(steps, scan_every_step=False, triggers=True):
+    ALL = ("ctrl", "hooks", "watch", "record")
+
+    def ours(steps, scan_every_step=False, triggers=True, parts=ALL):
         rec.triggers = triggers
+        for c in ctrls:  # (for parts without "ctrl": the round's constant wall velocities)
+            c.apply(O, O.iter)
         for _ in range(steps):
             step = O.iter
-            for c in ctrls:
-                c.apply(O, step)
-            for h in hooks:
-                h.apply(O, step)
+            if "ctrl" in parts:
+                for c in ctrls:
+                    c.apply(O, step)
+            if "hooks" in parts:
+                for h in hooks:
+                    h.apply(O, step)
             t = clock()
             O.step()
             in_step[0] += clock() - t
             step = O.iter
-            rec.watch(step, 1 if scan_every_step else 50)
-            if step % 50 == 0:
+            if "watch" in parts:
+                rec.watch(step, 1 if scan_every_step else 50)
+            if "record" in parts and step % 50 == 0:
                 rec.record(step)
                 check_guards(rec, info, guards, step)
 
@@ -168,6 +178,8 @@ def main(argv=None) -> int:
     run = {"bare": bare, "runner": ours, "step_loop": step_loop,
            "runner_scan_every_step": lambda s: ours(s, True),
            "runner_events_every_50": lambda s: ours(s, triggers=False),
+           # one part of the runner's work at a time on top of step_loop (attribution)
+           **{f"only_{p}": (lambda s, p=p: ours(s, parts=(p,))) for p in ALL},
            "legacy": lambda s: legacy(s, 50),
            "legacy_events_every_step": lambda s: legacy(s, 1)}
     bare(a.warmup)

@@ -168,7 +168,9 @@ class Recorder:
     # share of steps that may run a triggered shear check (token bucket, burst SHEAR_BURST): in
     # sliding phases the dissipation trigger fires at 45-70 % of steps (frictional contacts slide
     # too); above the share, the check is deferred to the next token or the backstop
-    SHEAR_SCAN_SHARE = 0.05
+    # 2 %: a shear check costs ~0.2 us per bond (10 ms for 51k bonds), so the budget is ~1.5 %
+    # of a 20k-disc step at 2 threads (bench_overhead; 5 % cost ~3.6 %)
+    SHEAR_SCAN_SHARE = 0.02
     SHEAR_BURST = 20.0
 
     def watch(self, step: int, every: int) -> int:

@@ -177,8 +177,8 @@ rule dem_overhead:
         "results/benchmarks/dem_overhead.csv",
     params:
         script=ROOT / "yade_scripts/bench_overhead.py",
-        steps=100,
-        rounds=5,
+        steps=200,
+        rounds=6,
         py=PY,
     log:
         "results/benchmarks/dem_overhead.log",
