@@ -207,11 +207,17 @@ class _BulkState:
     """Cached bulk access to the state of a list of bodies (../shared/docs/yade-exchange.md)."""
 
     def __init__(self, O, ids):
+        import struct
+
         import numpy as np
 
         self.np = np
         self.ids = [int(i) for i in ids]
         self.m = len(self.ids)
+        # one buffer, filled in place by struct.pack_into from YADE's list of floats: ~0.05 us
+        # per body cheaper than np.fromiter, and no allocation per read (measured, 1.8k discs)
+        self.buf = np.zeros((self.m, 13))
+        self._pack = struct.Struct(f"{13 * self.m}d").pack_into
         self.rebind(O)
 
     def rebind(self, O) -> None:
@@ -225,8 +231,11 @@ class _BulkState:
         self.sub = Subdomain()
 
     def read(self):
-        st = self.np.fromiter(self.sub.getStateValuesFromIds(self.ids), float, 13 * self.m)
-        return st.reshape(self.m, 13)
+        """(M, 13) pos, vel, angVel, ori (x, y, z, w): the shared buffer, overwritten by the
+        next read."""
+        if self.m:
+            self._pack(self.buf, 0, *self.sub.getStateValuesFromIds(self.ids))
+        return self.buf
 
     def write(self, st):
         self.sub.setStateValuesFromIds(self.ids, st.ravel().tolist())
@@ -244,7 +253,7 @@ class ViscousMatrixHook:
                  double=None, dash_half: bool = False):
         import numpy as np
 
-        from yade_scripts.viscous_kernel import matrix_forces
+        from yade_scripts.viscous_kernel import MatrixForces
 
         self.bulk = _BulkState(O, ids)
         self.ids = self.bulk.ids
@@ -254,7 +263,8 @@ class ViscousMatrixHook:
                        else np.asarray(double, bool))
         self.dash_half = bool(dash_half)
         self.out = np.zeros((len(self.ids), 3))
-        self.kernel = matrix_forces
+        self.f2 = np.zeros((len(self.ids), 2))
+        self.kernel = MatrixForces(len(self.ids))
         self.setPermF = O.forces.setPermF
         self.n_pairs = 0
         self.forces()  # compiles / loads the numba kernel now, so `seconds` is the step cost
@@ -295,16 +305,13 @@ class ViscousMatrixHook:
         return min(dt_el, dt_visc)
 
     def forces(self):
-        """Matrix forces (M, 2) from the current state (no write)."""
-        import numpy as np
-
+        """Matrix forces (M, 2) from the current state (no write): the hook's own buffer,
+        overwritten by the next call."""
         st = self.bulk.read()
-        pos = np.ascontiguousarray(st[:, 0:2])
-        vel = np.ascontiguousarray(st[:, 3:5])
-        f2 = np.empty((len(self.ids), 2))
-        self.n_pairs = self.kernel(pos, vel, self.rad, self.k, self.alpha, self.cutoff,
-                                   self.double, self.dash_half, f2)
-        return f2
+        # strided views of the read buffer go to numba as they are (no copies per step)
+        self.n_pairs = self.kernel(st[:, 0:2], st[:, 3:5], self.rad, self.k, self.alpha,
+                                   self.cutoff, self.double, self.dash_half, self.f2)
+        return self.f2
 
     def apply(self, O, step: int) -> None:
         import time
@@ -312,18 +319,23 @@ class ViscousMatrixHook:
 
         t = time.perf_counter()
         self.out[:, 0:2] = self.forces()
-        deque(map(self.setPermF, self.ids, self.out.tolist()), 0)
+        # one flat list, regrouped in threes by zip: cheaper than a nested tolist (measured)
+        it = iter(self.out.ravel().tolist())
+        deque(map(self.setPermF, self.ids, zip(it, it, it, strict=True)), 0)
         self.seconds += time.perf_counter() - t
         self.calls += 1
 
 
-class RotationalDamping:
-    """Angular velocities scaled by exp(-gamma dt every) every ``every`` steps (T = -gamma I w
-    integrated exactly over the interval, applied at its end); one bulk read and write of the
-    discs' state. By default ``every`` is the largest interval whose factor removes at most
-    ``max_decay`` (1 %) of the angular velocity: max(1, floor(max_decay / (gamma dt))), e.g.
-    100 steps for gamma = 0.01, dt = 0.01 (the damping time 1/gamma is ~10^4 steps). Measured
-    cost at 20k discs: ~2 us per disc per application (yade_scripts/bench_overhead.py)."""
+class VelocityDamping:
+    """Velocity components ``columns`` of the bodies' state rows (3:5 translational x, y; 6:9
+    angular) scaled by exp(-gamma dt every) every ``every`` steps: F = -gamma m v (T = -gamma I
+    w) integrated exactly over the interval and applied at its end, with one bulk read and
+    write of the state. By default ``every`` is the largest interval whose factor removes at
+    most ``max_decay`` (1 %): max(1, floor(max_decay / (gamma dt))), e.g. 100 steps for
+    gamma = 0.01, dt = 0.01 (the damping time 1/gamma is ~10^4 steps). Measured cost at 20k
+    discs: ~2 us per disc per application (yade_scripts/bench_overhead.py)."""
+
+    columns = (6, 9)
 
     def __init__(self, O, ids, gamma: float, every: int | None = None, max_decay: float = 0.01):
         self.bulk = _BulkState(O, ids)
@@ -339,13 +351,26 @@ class RotationalDamping:
     def apply(self, O, step: int) -> None:
         import time
 
-        if self.gamma <= 0 or step % self.every:
+        if self.gamma <= 0 or step % self.every or not self.bulk.m:
             return
         t = time.perf_counter()
         st = self.bulk.read()
-        st[:, 6:9] *= math.exp(-self.gamma * O.dt * self.every)
+        a, b = self.columns
+        st[:, a:b] *= math.exp(-self.gamma * O.dt * self.every)
         self.bulk.write(st)
         self.seconds += time.perf_counter() - t
+
+
+class RotationalDamping(VelocityDamping):
+    """The thesis's rotational damping (0.01 on all particles): angular velocities."""
+
+    columns = (6, 9)
+
+
+class LinearDamping(VelocityDamping):
+    """Translational viscous damping of the in-plane velocity (x, y)."""
+
+    columns = (3, 5)
 
 
 def wall_material(O, young: float, tan_phi: float = 0.0, label: str = "wall"):

@@ -40,7 +40,7 @@ Matrix types (``material.matrix``, default ``ductile`` = the above):
   bonds), then layer-layer bonds the layer's (E2 = ``young``, C2 = ``cohesion``;
   :class:`yade_scripts.scenes_ch7_matrix.LayerBonds`). No quasi-viscous hook. Translational and
   rotational viscous damping ``material.damping`` / ``rot_damping`` (thesis 0.01 each,
-  :class:`~yade_scripts.scenes_ch7_matrix.LinearDamping`). Side walls soft-bonded (thesis
+  :class:`~yade_scripts.materials.LinearDamping`). Side walls soft-bonded (thesis
   ``NRotSoftBondedWallPrms``): the matrix discs within r_max of a side edge move with their
   wall along x and slide freely along it (:class:`yade_scripts.controllers.BoundRow` ``soft``);
   their contact-force sums are recorded as ``left_row_fx`` / ``right_row_fx``. The thesis uses
@@ -281,7 +281,7 @@ def hooks_boudinage_pure_shear(spec, info, O) -> list:
     gl = m.get("damping", 0.0)
     if kind == "elastic" and gl > 0:
         bound = {int(i) for r in (info.get("rows") or {}).values() for i in r}
-        hooks.append(mx.LinearDamping(O, [i for i in ids if int(i) not in bound], gl))
+        hooks.append(mat.LinearDamping(O, [i for i in ids if int(i) not in bound], gl))
     return hooks
 
 

@@ -9,15 +9,14 @@
   bonds the layer's constants (``bonded2``: E2, C2) through the same
   :func:`yade_scripts.materials.set_brittle_beam_bonds` applied to those interactions only, and
   re-checks the time step (a stiffer layer lowers the critical step).
-* :class:`LinearDamping` - the elastic setup's translational ``DampingPrms("Damping", 0.01)``:
-  force -gamma m v, integrated exactly over ``every`` steps (velocities scaled by
-  exp(-gamma dt every)), as :class:`yade_scripts.materials.RotationalDamping` does for spins.
-  Discs whose velocity a boundary row prescribes are left out.
+* the elastic setup's translational ``DampingPrms("Damping", 0.01)`` is
+  :class:`yade_scripts.materials.LinearDamping` (force -gamma m v, integrated exactly over
+  ``every`` steps, as RotationalDamping does for spins); the family leaves out the discs whose
+  velocity a boundary row prescribes.
 """
 
 from __future__ import annotations
 
-import math
 import time
 from types import SimpleNamespace
 
@@ -48,29 +47,4 @@ class LayerBonds:
                                                 **self.constants)
         self.done = True
         mat.check_time_step(O)  # ValueError (clear message) if the layer's bonds are too stiff
-        self.seconds += time.perf_counter() - t
-
-
-class LinearDamping:
-    """Translational viscous damping: velocities of ``ids`` scaled by exp(-gamma dt every) every
-    ``every`` steps (default: the interval that removes at most ``max_decay`` = 1 %)."""
-
-    def __init__(self, O, ids, gamma: float, every: int | None = None, max_decay: float = 0.01):
-        self.bulk = mat._BulkState(O, ids)
-        self.gamma = float(gamma)
-        if every is None:
-            every = max(1, int(max_decay / max(self.gamma * O.dt, 1e-300))) if O.dt > 0 else 1
-        self.every = int(every)
-        self.seconds = 0.0
-
-    def rebind(self, O) -> None:
-        self.bulk.rebind(O)
-
-    def apply(self, O, step: int) -> None:
-        if self.gamma <= 0 or step % self.every or not self.bulk.m:
-            return
-        t = time.perf_counter()
-        st = self.bulk.read()
-        st[:, 3:5] *= math.exp(-self.gamma * O.dt * self.every)
-        self.bulk.write(st)
         self.seconds += time.perf_counter() - t

@@ -20,9 +20,11 @@ from numba import njit
 
 
 @njit(cache=True)
-def matrix_forces(pos, vel, rad, k, alpha, cutoff, double, dash_half, out):
-    """pos, vel (M, 2); rad (M,); double (M,) bool; out (M, 2) is overwritten.
-    Returns the number of interacting pairs."""
+def _matrix_forces(pos, vel, rad, k, alpha, cutoff, double, dash_half, out, cell, order, count,
+                   fill):
+    """The kernel with caller-owned work arrays: cell, order (M,) int64; count (C + 1,), fill
+    (C,) int64 for up to C cells. Returns the number of interacting pairs, or -(cells needed)
+    if count is too small (nothing computed)."""
     m = pos.shape[0]
     for i in range(m):
         out[i, 0] = 0.0
@@ -43,9 +45,11 @@ def matrix_forces(pos, vel, rad, k, alpha, cutoff, double, dash_half, out):
     cs = 2.0 * rmax * max(cutoff, 1.0)
     nx = int((xmax - xmin) / cs) + 1
     ny = int((ymax - ymin) / cs) + 1
+    if nx * ny + 1 > count.shape[0]:
+        return -(nx * ny)
     # counting sort into cells
-    cell = np.empty(m, dtype=np.int64)
-    count = np.zeros(nx * ny + 1, dtype=np.int64)
+    for c in range(nx * ny + 1):
+        count[c] = 0
     for i in range(m):
         ci = int((pos[i, 0] - xmin) / cs)
         cj = int((pos[i, 1] - ymin) / cs)
@@ -54,8 +58,8 @@ def matrix_forces(pos, vel, rad, k, alpha, cutoff, double, dash_half, out):
         count[c + 1] += 1
     for c in range(nx * ny):
         count[c + 1] += count[c]
-    order = np.empty(m, dtype=np.int64)
-    fill = count[:-1].copy()
+    for c in range(nx * ny):
+        fill[c] = count[c]
     for i in range(m):
         order[fill[cell[i]]] = i
         fill[cell[i]] += 1
@@ -100,6 +104,36 @@ def matrix_forces(pos, vel, rad, k, alpha, cutoff, double, dash_half, out):
                     out[j, 1] -= fy
                     npairs += 1
     return npairs
+
+
+class MatrixForces:
+    """:func:`matrix_forces` with work arrays kept between calls (no allocation per step; the
+    cell arrays grow when the matrix spreads over more cells)."""
+
+    def __init__(self, m: int, cells: int = 1024):
+        self.cell = np.empty(m, dtype=np.int64)
+        self.order = np.empty(m, dtype=np.int64)
+        self._cells(cells)
+
+    def _cells(self, c: int) -> None:
+        self.count = np.zeros(c + 1, dtype=np.int64)
+        self.fill = np.empty(c, dtype=np.int64)
+
+    def __call__(self, pos, vel, rad, k, alpha, cutoff, double, dash_half, out) -> int:
+        n = _matrix_forces(pos, vel, rad, k, alpha, cutoff, double, dash_half, out, self.cell,
+                           self.order, self.count, self.fill)
+        if n < 0:
+            self._cells(2 * -n)
+            n = _matrix_forces(pos, vel, rad, k, alpha, cutoff, double, dash_half, out,
+                               self.cell, self.order, self.count, self.fill)
+        return n
+
+
+def matrix_forces(pos, vel, rad, k, alpha, cutoff, double, dash_half, out) -> int:
+    """pos, vel (M, 2); rad (M,); double (M,) bool; out (M, 2) is overwritten.
+    Returns the number of interacting pairs. (Allocates its work arrays: per-step callers hold
+    a :class:`MatrixForces`.)"""
+    return MatrixForces(len(rad), 16)(pos, vel, rad, k, alpha, cutoff, double, dash_half, out)
 
 
 def matrix_forces_reference(pos, vel, rad, k, alpha, cutoff, double=None, dash_half=False):
