@@ -45,6 +45,24 @@ def _xy(i):
     return np.array([p[0], p[1]])
 
 
+def _bonded_pair(ra, rb, xb, constants, material_kw=None, **engine_kw):
+    """A fresh scene with two bonded discs (radii ra at the origin, rb at x = xb; constants
+    E, nu, C, tan phi), bonded by one step, then held (translations blocked, at rest)."""
+    E, nu, C, tphi = constants
+    O.reset()
+    bm = mat.bonded_material(O, E, nu, 1.0, C, tphi, **(material_kw or {}))
+    a = _disc(0.0, 0.0, ra, bm)
+    b = _disc(xb, 0.0, rb, bm)
+    O.engines = mat.bonded_engines(1.1, 0.0, **engine_kw)
+    O.dt = 1e-3
+    O.step()
+    mat.finish_bonding(O, {"young": E, "poisson": nu, "cohesion": C, "tan_phi": tphi})
+    for i in (a, b):
+        O.bodies[i].state.blockedDOFs = "xyzXYZ"
+        O.bodies[i].state.vel = (0, 0, 0)
+    return a, b
+
+
 def case_dashpot_two():
     """Two overlapping matrix discs: hook force vs the formula, and the force YADE applies."""
     O.reset()
@@ -266,17 +284,7 @@ def case_rolling_resistance():
         return m
 
     for mode in ("all_contacts", "bonds_only"):
-        O.reset()
-        bm = mat.bonded_material(O, E, nu, 1.0, C, tphi)
-        a = _disc(0.0, 0.0, ra, bm)
-        b = _disc(0.78, 0.0, rb, bm)
-        O.engines = mat.bonded_engines(1.1, 0.0, rolling_resistance=mode)
-        O.dt = 1e-3
-        O.step()
-        mat.finish_bonding(O, {"young": E, "poisson": nu, "cohesion": C, "tan_phi": tphi})
-        for i in (a, b):
-            O.bodies[i].state.blockedDOFs = "xyzXYZ"
-            O.bodies[i].state.vel = (0, 0, 0)
+        a, b = _bonded_pair(ra, rb, 0.78, (E, nu, C, tphi), rolling_resistance=mode)
         m_intact = roll(a, b)
         O.bodies[b].state.vel = (0, 1e-2, 0)  # shear the bond until it breaks
         k = 0
@@ -433,19 +441,10 @@ def case_shear_walls():
 def case_eta_roll():
     """A pressed bonded pair rolled without slip with eta_roll = 0.1 (incremental moments): the
     bending moment grows elastically, then stays at the plastic limit; reported with |Fn|."""
-    O.reset()
     E, nu, C, tphi, eta = 1.0, 0.3, 0.01, 0.6, 0.1
     ra, rb, w = 0.5, 0.3, 0.01
-    bm = mat.bonded_material(O, E, nu, 1.0, C, tphi, eta_roll=eta)
-    a = _disc(0.0, 0.0, ra, bm)
-    b = _disc(0.78, 0.0, rb, bm)
-    O.engines = mat.bonded_engines(1.1, 0.0, incremental_moments=True)
-    O.dt = 1e-3
-    O.step()
-    mat.finish_bonding(O, {"young": E, "poisson": nu, "cohesion": C, "tan_phi": tphi})
-    for i in (a, b):
-        O.bodies[i].state.blockedDOFs = "xyzXYZ"
-        O.bodies[i].state.vel = (0, 0, 0)
+    a, b = _bonded_pair(ra, rb, 0.78, (E, nu, C, tphi), {"eta_roll": eta},
+                        incremental_moments=True)
     O.bodies[a].state.angVel = (0, 0, w)
     O.bodies[b].state.angVel = (0, 0, -w * ra / rb)
     moments = []
