@@ -194,10 +194,15 @@ def main(argv=None) -> int:
             # a run (a fresh budget per round made every round start with a burst of checks);
             # only the triggers' reference values are refreshed after the other variants' steps
             rec.rearm()
+            # the shear-check budget belongs to the per-step runner: other variants that call
+            # watch (scan every step, every 50) must not refill it between its rounds
+            tokens = rec._tokens
             s0, t0, h0 = rec.n_scans, rec.n_trig_tensile, rec.n_trig_shear
             in_step[0] = 0.0
             t, c = time.perf_counter(), time.process_time()
             run[variant](a.steps)
+            if variant != "runner":
+                rec._tokens = tokens
             times.setdefault(variant, []).append((time.perf_counter() - t, time.process_time() - c,
                                                   in_step[0]))
             scans.setdefault(variant, []).append(rec.n_scans - s0)
