@@ -366,7 +366,8 @@ def scene_run_files(scene: str, variants, name: str) -> list[str]:
 # the rotation variants of Figs 7-20/7-21
 CH7_EVOLUTION = {"06": "c0.1_f0.015", "07": "c0.1_f0.01", "08": "c0.15_f0.01"}
 CH7_ROTATION = {"20": "c0.01_", "21": "c0.015_"}
-CH7_STATES = {"09": "ch7_large", "12": "ch7_confining", "14": "ch7_double", "19": "ch7_elastic"}
+CH7_STATES = {"09": "ch7_large", "12": "ch7_confining", "14": "ch7_double",
+              "18": "ch7_rotation", "19": "ch7_elastic"}
 # ch7_fidelity variant -> the quick run it is compared with (issue 6 item 5)
 CH7_FIDELITY = {"c0.1_f0.015": "ch7_structure/c0.1_f0.015",
                 "c0.15_f0.01": "ch7_structure/c0.15_f0.01",

@@ -29,7 +29,7 @@ rule ch7:
         "results/figures/fig_7_16.png",
         "results/figures/fig_7_20.png",
         "results/figures/fig_7_22.png",
-        [f"results/figures/fig_7_{n:02d}.png" for n in (9, 12, 13, 14, 15, 17, 19)],
+        [f"results/figures/fig_7_{n:02d}.png" for n in (9, 12, 13, 14, 15, 17, 18, 19)],
         [f"results/figures/fig_7_{n:02d}.png" for n in (6, 7, 8)
          if PRESET != "smoke"],
         ["results/figures/fig_7_21.png"] if PRESET != "smoke" else [],
@@ -227,15 +227,16 @@ rule fig_7_17:
 
 
 rule fig_7_states:
-    # final states: 7-9 large model, 7-12 confining series, 7-14 double matrix, 7-19 elastic
-    # matrix (c = 0.05, 0.15; final state, not the first-fracture snapshot); seed 1
+    # final states: 7-9 large model, 7-12 confining series, 7-14 double matrix, 7-18 ductile
+    # matrix by cohesion (0.01, 0.015) and dip (5, 10, 15), 7-19 elastic matrix (c = 0.05,
+    # 0.15; final state, not the first-fracture snapshot); seed 1
     input:
         metas=lambda wc: specs.scene_run_files(specs.CH7_STATES[wc.n],
                                                CH7_S1[specs.CH7_STATES[wc.n]], "meta.json"),
     output:
         "results/figures/fig_7_{n}.png",
     wildcard_constraints:
-        n="09|12|14|19",
+        n="09|12|14|18|19",
     params:
         mode="final",
         title=lambda wc: f"Fig 7-{int(wc.n)}: final states, {specs.CH7_STATES[wc.n]} (seed 1)",

@@ -51,11 +51,14 @@ def draw_state(ax, snap, spec, title=None):
     return int(lab.max() + 1)
 
 
-def caption(spec) -> str:
+def caption(spec, dip_per_panel: bool = False) -> str:
+    """The run parameters a figure's caption states (the dip left to the panels' titles when
+    they differ)."""
     m, ld, g = spec["material"], spec["loading"], spec["geometry"]
+    dip = "dip per panel" if dip_per_panel else f"dip {g['dip']:g}"
     return (f"{spec['preset']}: {spec['packing']['width']:g} x {spec['packing']['height']:g}, "
             f"{m.get('matrix', 'ductile')} matrix"
             + (f" (c_m {m['matrix_cohesion']:g})" if "matrix_cohesion" in m else "")
-            + f", layer {g['thickness']:g} thick, dip {g['dip']:g}, ends {g['ends']}, "
+            + f", layer {g['thickness']:g} thick, {dip}, ends {g['ends']}, "
             f"density {m['density']:g} (mass scaling), rate {ld['strain_rate']:g}, "
             f"final extension {ld['final_strain']:g}")

@@ -23,7 +23,9 @@ for ax, (p, w) in zip(axes[:, 0], panels, strict=True):
              f"dip {spec['geometry']['dip']:g}, ends {spec['geometry']['ends']}, step "
              f"{snap['step']}")
     draw_state(ax, snap, spec, label)
-fig.suptitle(f"{sm.params.title}\n" + textwrap.fill(caption(spec_of(metas[0])), 110),
+dips = {spec_of(p)["geometry"]["dip"] for p in metas}
+fig.suptitle(f"{sm.params.title}\n"
+             + textwrap.fill(caption(spec_of(metas[0]), dip_per_panel=len(dips) > 1), 110),
              fontsize=8)
 fig.tight_layout()
 fig.savefig(sm.output[0], dpi=150)
