@@ -663,10 +663,15 @@ class CouplingBridge:
         t0 = time.perf_counter()
         if self.m_band:
             deque(map(self._set_perm_f, self.band_ids, self.fmean[: self.m_band].tolist()), 0)
+        self.yade_step(t0)
+
+    def yade_step(self, t_handback: float) -> None:
+        """One YADE step (k dt) after a hand-back that began at ``t_handback``
+        (``time.perf_counter()``); books the hand-back and YADE timers and the interval."""
         t2 = time.perf_counter()
         self.O.step()
         t3 = time.perf_counter()
-        self.timers["handback"] += t2 - t0
+        self.timers["handback"] += t2 - t_handback
         self.timers["yade"] += t3 - t2
         self.timed_steps += 1
         self.step_count += 1

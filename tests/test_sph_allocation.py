@@ -34,11 +34,16 @@ print(json.dumps(dict(few=few, many=many, py_peak=peak - c0, state_bytes=s.nbyte
 """
 
 
-def test_step_loop_allocates_nothing():
+def run_allocation_script(script: str = SCRIPT) -> dict:
+    """Run an allocation-counting script in a fresh process (NUMBA_NRT_STATS on); its JSON."""
     env = dict(os.environ, NUMBA_NRT_STATS="1", PYTHONPATH=str(ROOT))
     env.setdefault("NUMBA_CACHE_DIR", str(ROOT / ".numba_cache"))
-    out = subprocess.run([sys.executable, "-c", SCRIPT], env=env, capture_output=True,
+    out = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True,
                          text=True, timeout=600, check=True)
-    res = json.loads(out.stdout.strip().splitlines()[-1])
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def test_step_loop_allocates_nothing():
+    res = run_allocation_script()
     assert res["many"] == res["few"], res
     assert res["py_peak"] < 16_384 < res["state_bytes"], res

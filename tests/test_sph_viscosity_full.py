@@ -11,7 +11,6 @@ commit): full 0.996 (top) / 0.980 (right) of the pure-shear traction; Morris 0.4
 
 import numpy as np
 import pytest
-from conftest import ROOT
 
 from sph_plugin.cases import PoiseuilleCase
 from sph_plugin.config import Domain, SPHConfig
@@ -94,21 +93,12 @@ def test_full_uses_per_particle_viscosity():
 
 def test_full_allocates_nothing_per_step():
     """The allocation check of tests/test_sph_allocation.py with viscosity='full'."""
-    import json
-    import os
-    import subprocess
-    import sys
-
-    from test_sph_allocation import SCRIPT
+    from test_sph_allocation import SCRIPT, run_allocation_script
 
     script = SCRIPT.replace("PoiseuilleCase(n_across=12)",
                             "PoiseuilleCase(n_across=12, viscosity='full')")
     assert script != SCRIPT
-    env = dict(os.environ, NUMBA_NRT_STATS="1", PYTHONPATH=str(ROOT))
-    env.setdefault("NUMBA_CACHE_DIR", str(ROOT / ".numba_cache"))
-    out = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True,
-                         text=True, timeout=600, check=True)
-    res = json.loads(out.stdout.strip().splitlines()[-1])
+    res = run_allocation_script(script)
     assert res["many"] == res["few"], res
 
 

@@ -94,10 +94,11 @@ def matrix_material(O, young: float, label: str = "matrix"):
     )
 
 
-def matrix_engines(extra=()):
-    """Engine list of a matrix-only scene between Box walls: YADE computes only disc-wall
-    contacts (frictionless FrictPhys); matrix-matrix pairs are the hook's. Damping 0 (the hook's
-    permanent forces would be scaled by Cundall damping)."""
+def frictional_engines(extra=(), box_contacts: bool = True, avoid_mask: int | None = None):
+    """Engine list of frictional (FrictMat, Cundall-Strack) discs, with Box bounds, driven by a
+    Python loop around O.step(); damping 0 (hooks' permanent forces would be scaled by Cundall
+    damping). ``box_contacts``: compute disc-Box contacts (False: the walls only bound the
+    scene, ch. 6.3); ``avoid_mask``: the collider's avoidSelfInteractionMask."""
     from yade.wrapper import (
         Bo1_Box_Aabb,
         Bo1_Sphere_Aabb,
@@ -111,16 +112,24 @@ def matrix_engines(extra=()):
         NewtonIntegrator,
     )
 
+    collider = InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()])
+    if avoid_mask is not None:
+        collider.avoidSelfInteractionMask = avoid_mask
+    geoms = [Ig2_Sphere_Sphere_ScGeom()] + ([Ig2_Box_Sphere_ScGeom()] if box_contacts else [])
     return [
         ForceResetter(),
-        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()],
-                              avoidSelfInteractionMask=MATRIX_BIT),
-        InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Box_Sphere_ScGeom()],
-                        [Ip2_FrictMat_FrictMat_FrictPhys()],
+        collider,
+        InteractionLoop(geoms, [Ip2_FrictMat_FrictMat_FrictPhys()],
                         [Law2_ScGeom_FrictPhys_CundallStrack()]),
         *extra,
         NewtonIntegrator(damping=0.0, label="newton"),
     ]
+
+
+def matrix_engines(extra=()):
+    """Engine list of a matrix-only scene between Box walls: YADE computes only disc-wall
+    contacts (frictionless FrictPhys); matrix-matrix pairs are the hook's."""
+    return frictional_engines(extra, box_contacts=True, avoid_mask=MATRIX_BIT)
 
 
 # group masks: bit 0 interacts with everything, bit 1 marks matrix discs; the collider's
@@ -412,14 +421,18 @@ def moment_law_everywhere(rolling_resistance: str = "all_contacts") -> bool:
 
 
 def bonded_engines(detection_factor: float, damping: float, extra=(),
-                   rolling_resistance: str = "all_contacts", incremental_moments: bool = False):
+                   rolling_resistance: str = "all_contacts", incremental_moments: bool = False,
+                   avoid_mask: int | None = None, frictional: bool = False):
     """Engine list for bonded discs between Box walls, driven by a Python loop around O.step().
 
     ``detection_factor`` > 1 bonds neighbours within that fraction of their radii at the first
     step; :func:`finish_bonding` resets it to 1 afterwards. ``rolling_resistance``: which
     contacts carry bending/twisting moments (:data:`ROLLING_RESISTANCE`). ``incremental_moments``:
     YADE's useIncrementalForm (moments from relative angular velocity increments; needed for a
-    finite etaRoll, :func:`bonded_material`).
+    finite etaRoll, :func:`bonded_material`). ``avoid_mask``: the collider's
+    avoidSelfInteractionMask (ch. 7: no matrix-matrix interactions in YADE, the numba hook
+    computes them). ``frictional``: also Cundall-Strack contacts for FrictMat bodies (the ch. 7
+    matrix discs against walls and layer).
     """
     from yade.wrapper import (
         Bo1_Box_Aabb,
@@ -430,44 +443,59 @@ def bonded_engines(detection_factor: float, damping: float, extra=(),
         InsertionSortCollider,
         InteractionLoop,
         Ip2_CohFrictMat_CohFrictMat_CohFrictPhys,
+        Ip2_FrictMat_FrictMat_FrictPhys,
         Law2_ScGeom6D_CohFrictPhys_CohesionMoment,
+        Law2_ScGeom_FrictPhys_CundallStrack,
         NewtonIntegrator,
     )
 
+    collider = InsertionSortCollider(
+        [Bo1_Sphere_Aabb(aabbEnlargeFactor=detection_factor, label="bo1s"), Bo1_Box_Aabb()]
+    )
+    if avoid_mask is not None:
+        collider.avoidSelfInteractionMask = avoid_mask
+    ip2 = [Ip2_CohFrictMat_CohFrictMat_CohFrictPhys(setCohesionNow=True,
+                                                    setCohesionOnNewContacts=False,
+                                                    label="ip2coh")]
+    law2 = [Law2_ScGeom6D_CohFrictPhys_CohesionMoment(
+        always_use_moment_law=moment_law_everywhere(rolling_resistance),
+        useIncrementalForm=bool(incremental_moments), label="law2coh")]
+    if frictional:
+        ip2.append(Ip2_FrictMat_FrictMat_FrictPhys())
+        law2.append(Law2_ScGeom_FrictPhys_CundallStrack())
     return [
         ForceResetter(),
-        InsertionSortCollider(
-            [Bo1_Sphere_Aabb(aabbEnlargeFactor=detection_factor, label="bo1s"), Bo1_Box_Aabb()]
-        ),
+        collider,
         InteractionLoop(
             [Ig2_Sphere_Sphere_ScGeom6D(interactionDetectionFactor=detection_factor, label="ig2s"),
              Ig2_Box_Sphere_ScGeom6D()],
-            [Ip2_CohFrictMat_CohFrictMat_CohFrictPhys(setCohesionNow=True,
-                                                      setCohesionOnNewContacts=False,
-                                                      label="ip2coh")],
-            [Law2_ScGeom6D_CohFrictPhys_CohesionMoment(
-                always_use_moment_law=moment_law_everywhere(rolling_resistance),
-                useIncrementalForm=bool(incremental_moments), label="law2coh")],
+            ip2,
+            law2,
         ),
         *extra,
         NewtonIntegrator(damping=damping, label="newton"),
     ]
 
 
-def finish_bonding(O, bond_constants: dict | None = None) -> int:
-    """After the first step: back to contact detection at touch, no new bonds. With
-    ``bond_constants`` (young, poisson, cohesion, tan_phi) the bonds get ESyS BrittleBeam
-    constants (:func:`set_brittle_beam_bonds`). Returns the number of bonds so set."""
+def set_detection_factor(O, factor: float) -> None:
+    """Bond-detection reach of the sphere bounds and geometry functors (1 = contact at touch)."""
     for e in O.engines:
         name = type(e).__name__
         if name == "InsertionSortCollider":
             for f in e.boundDispatcher.functors:
                 if type(f).__name__ == "Bo1_Sphere_Aabb":
-                    f.aabbEnlargeFactor = 1.0
+                    f.aabbEnlargeFactor = factor
         if name == "InteractionLoop":
             for f in e.geomDispatcher.functors:
                 if type(f).__name__ == "Ig2_Sphere_Sphere_ScGeom6D":
-                    f.interactionDetectionFactor = 1.0
+                    f.interactionDetectionFactor = factor
+
+
+def finish_bonding(O, bond_constants: dict | None = None) -> int:
+    """After the first step: back to contact detection at touch, no new bonds. With
+    ``bond_constants`` (young, poisson, cohesion, tan_phi) the bonds get ESyS BrittleBeam
+    constants (:func:`set_brittle_beam_bonds`). Returns the number of bonds so set."""
+    set_detection_factor(O, 1.0)
     if bond_constants:
         return set_brittle_beam_bonds(O, **bond_constants)
     return 0

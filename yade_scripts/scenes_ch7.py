@@ -124,54 +124,6 @@ def disc_tags(spec, pos) -> np.ndarray:
     return np.where(lay, LAYER_TAG, np.where(el, ELASTIC_TAG, DUCTILE_TAG))
 
 
-def _engines():
-    from yade.wrapper import (
-        Bo1_Box_Aabb,
-        Bo1_Sphere_Aabb,
-        ForceResetter,
-        Ig2_Box_Sphere_ScGeom6D,
-        Ig2_Sphere_Sphere_ScGeom6D,
-        InsertionSortCollider,
-        InteractionLoop,
-        Ip2_CohFrictMat_CohFrictMat_CohFrictPhys,
-        Ip2_FrictMat_FrictMat_FrictPhys,
-        Law2_ScGeom6D_CohFrictPhys_CohesionMoment,
-        Law2_ScGeom_FrictPhys_CundallStrack,
-        NewtonIntegrator,
-    )
-
-    return [
-        ForceResetter(),
-        InsertionSortCollider([Bo1_Sphere_Aabb(aabbEnlargeFactor=1.0, label="bo1s"),
-                               Bo1_Box_Aabb()], avoidSelfInteractionMask=AVOID_MASK),
-        InteractionLoop(
-            [Ig2_Sphere_Sphere_ScGeom6D(interactionDetectionFactor=1.0, label="ig2s"),
-             Ig2_Box_Sphere_ScGeom6D()],
-            [Ip2_CohFrictMat_CohFrictMat_CohFrictPhys(setCohesionNow=True,
-                                                      setCohesionOnNewContacts=False,
-                                                      label="ip2coh"),
-             Ip2_FrictMat_FrictMat_FrictPhys()],
-            [Law2_ScGeom6D_CohFrictPhys_CohesionMoment(always_use_moment_law=True,
-                                                       label="law2coh"),
-             Law2_ScGeom_FrictPhys_CundallStrack()],
-        ),
-        NewtonIntegrator(damping=0.0, label="newton"),
-    ]
-
-
-def _set_detection(O, factor: float) -> None:
-    for e in O.engines:
-        name = type(e).__name__
-        if name == "InsertionSortCollider":
-            for f in e.boundDispatcher.functors:
-                if type(f).__name__ == "Bo1_Sphere_Aabb":
-                    f.aabbEnlargeFactor = factor
-        if name == "InteractionLoop":
-            for f in e.geomDispatcher.functors:
-                if type(f).__name__ == "Ig2_Sphere_Sphere_ScGeom6D":
-                    f.interactionDetectionFactor = factor
-
-
 def build_boudinage_pure_shear(spec, O, packing) -> dict:
     from yade import utils
 
@@ -215,10 +167,12 @@ def build_boudinage_pure_shear(spec, O, packing) -> dict:
         bid = ctl.make_wall(O, c, half, wmat, dynamic=dyn, axis=axis, mass=wall_mass)
         O.bodies[bid].groupMask = WALL_MASK
         walls[name] = bid
-    O.engines = _engines()
+    # bonds made at touch (detection 1.0, then widened below for the bonding step); no
+    # matrix-matrix interactions in YADE; Cundall-Strack contacts for the FrictMat matrix discs
+    O.engines = mat.bonded_engines(1.0, 0.0, avoid_mask=AVOID_MASK, frictional=True)
     # bonds at the first step between layer discs within bond_detection_factor of touching
     # (materials.finish_bonding resets the factor to 1 after it)
-    _set_detection(O, m["bond_detection_factor"])
+    mat.set_detection_factor(O, m["bond_detection_factor"])
     O.dt = scene_dt(spec)
     beam = m.get("bond_model", "brittle_beam") == "brittle_beam"
     layer_consts = {"young": m["young"], "poisson": m["poisson"], "cohesion": m["cohesion"],

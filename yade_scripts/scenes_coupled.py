@@ -93,18 +93,9 @@ def build_sph_pure_shear(spec, O, packing) -> dict:
     """YADE side of the ch. 6.3 scene: boundary groups and walls (the fluid lives in the
     stepper). Refuses (CoupledRefused) a plan beyond run.max_steps or with c0 < 10 x flow."""
     from yade import utils
-    from yade.wrapper import (
-        Bo1_Box_Aabb,
-        Bo1_Sphere_Aabb,
-        ForceResetter,
-        FrictMat,
-        Ig2_Sphere_Sphere_ScGeom,
-        InsertionSortCollider,
-        InteractionLoop,
-        Ip2_FrictMat_FrictMat_FrictPhys,
-        Law2_ScGeom_FrictPhys_CundallStrack,
-        NewtonIntegrator,
-    )
+    from yade.wrapper import FrictMat
+
+    from yade_scripts import materials
 
     plan = sph_pure_shear_plan(spec)
     b = spec["block"]
@@ -131,13 +122,8 @@ def build_sph_pure_shear(spec, O, packing) -> dict:
     dx, dy = plan["dx"], plan["dy"]
     depth = dx
     mass = depth * plan["rho"] * dx * dy  # a boundary particle weighs as much as a fluid one
-    O.engines = [
-        ForceResetter(),
-        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()]),
-        InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
-                        [Law2_ScGeom_FrictPhys_CundallStrack()]),
-        NewtonIntegrator(damping=0.0),
-    ]
+    # the boundary groups interact with the fluid only: no disc-wall contacts in YADE
+    O.engines = materials.frictional_engines(box_contacts=False)
     mat = O.materials.append(FrictMat(density=plan["rho"], young=1e6, poisson=0.3,
                                       frictionAngle=0.0))
     groups, ids, tags = {}, [], []
@@ -364,14 +350,7 @@ class PureShearStepper:
             self._walls[k].state.vel = tuple(vw)
         self.u = u_new
         self.disp += dt * u_new
-        t1 = time.perf_counter()
-        self.O.step()
-        t2 = time.perf_counter()
-        br.timers["handback"] += t1 - t0
-        br.timers["yade"] += t2 - t1
-        br.timed_steps += 1
-        br.step_count += 1
-        br.time += dt
+        br.yade_step(t0)  # the bridge's YADE is this scene's O
         self.step_count += 1
         if self.step_count % self.check_every == 0:
             self.check()
