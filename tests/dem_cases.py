@@ -306,11 +306,12 @@ def case_rolling_resistance():
 
 
 def case_watch_vs_scan():
-    """A smoke biaxial test to past its peak with three recorders on the same scene: one as the
-    runner uses it (Recorder.watch after every step: triggers, shear-check budget, backstop
-    every 25 steps), one with run.event_triggers false (a full scan every 25 steps) and one
-    scanning every bond after every step (the reference). Returns the three event lists (step,
-    id1, id2) and the first recorder's counters."""
+    """A smoke biaxial test to past its peak with four recorders on the same scene: one as the
+    runner uses it (Recorder.watch after every step with the raw memory reader), one on the
+    API path (triggers, shear-check budget, backstop every 25 steps), one with
+    run.event_triggers false (a full scan every 25 steps) and one scanning every bond through
+    the API after every step (the reference). Returns the four event lists (step, id1, id2),
+    the API recorder's counters and the raw recorder's reader state."""
     import tempfile
     from pathlib import Path as _P
 
@@ -336,12 +337,13 @@ def case_watch_vs_scan():
     hooks = hooks_of(spec, info, O)
     walls = {k: tuple(v) for k, v in info["walls"].items()}
     recs = []
-    for _ in range(3):
+    for use_raw in (True, False, False, False):
         r = Recorder(O, _P(tempfile.mkdtemp()), walls, info["particle_ids"], np.array(info["tags"]))
+        r.use_raw = use_raw
         r.open(None)
         r.init_bonds()
         recs.append(r)
-    watch, ref, interval = recs
+    raw, watch, ref, interval = recs
     interval.triggers = False  # run.event_triggers: false
     steps = int(sys.argv[2]) if len(sys.argv) > 2 else 12000
     for _ in range(steps):
@@ -350,12 +352,15 @@ def case_watch_vs_scan():
         for h in hooks:
             h.apply(O, O.iter)
         O.step()
+        raw.watch(O.iter, 25)
         watch.watch(O.iter, 25)
         interval.watch(O.iter, 25)
         ref.scan_bonds(O.iter)
     out = {"n_bonds": int(len(ref.bonds)), "deferred": watch.n_deferred,
-           "triggered": watch.n_triggered, "scans": watch.n_scans, "steps": steps}
-    for name, r in (("watch", watch), ("ref", ref), ("interval", interval)):
+           "triggered": watch.n_triggered, "scans": watch.n_scans, "steps": steps,
+           "raw_reason": raw.raw_reason, "raw_verified": raw.n_verified,
+           "api_reasons": [r.raw_reason for r in (watch, ref, interval)]}
+    for name, r in (("raw", raw), ("watch", watch), ("ref", ref), ("interval", interval)):
         r.close()
         rows = (r.ev_path).read_text().splitlines()[1:]
         out[name] = [[int(v) for v in row.split(",")[:3]] for row in rows]

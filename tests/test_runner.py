@@ -172,11 +172,19 @@ def test_cheap_guard_test_never_hides_a_failure():
 
 
 def test_watch_finds_every_break_of_a_failing_sample():
-    """Recorder.watch (triggers, shear-check budget, backstop every 25 steps) against a scan of
-    every bond after every step, on one biaxial sample taken past its peak."""
+    """Recorder.watch against a scan of every bond through YADE's API after every step, on one
+    biaxial sample taken past its peak: with the raw memory reader (the runner's default) the
+    same breaks at the same steps; on the API path (triggers, shear-check budget, backstop
+    every 25 steps) the same breaks, never early, at most one backstop late."""
     from test_dem_materials import run_case
 
     r = run_case("watch_vs_scan")
+    raw = [tuple(e) for e in r["raw"]]
+    ref_rows = [tuple(e) for e in r["ref"]]
+    assert r["raw_reason"] == "raw", r["raw_reason"]  # the layout checks passed here
+    assert r["api_reasons"] == ["disabled"] * 3
+    assert r["raw_verified"] == r["steps"] // 1000  # cross-checked against the API, agreeing
+    assert raw == ref_rows  # every event, its step and the file order
     watch = {(a, b): s for s, a, b in r["watch"]}
     ref = {(a, b): s for s, a, b in r["ref"]}
     assert len(ref) > 50  # the sample failed: tens of broken bonds

@@ -14,16 +14,22 @@ machine cannot fake, since both are timed in the same loop), full_scans, note. V
 - ``bare``: ``O.run(S)`` with no Python between steps (the Python thread sleeps in 1 ms polls);
 - ``runner``: the runner's per-step work as ``yade_scripts/run_scene.py`` does it: controllers,
   hooks (rotational damping at its default interval), ``O.step()``, ``Recorder.watch`` after
-  every step (bond-break events recorded every step: C++ trigger, full scan when it fires and
-  every 50 steps), time series + guards every 50 steps;
+  every step (bond-break events recorded every step: every bond read from memory by
+  ``yade_scripts/raw_bonds.py``, checked against the API every 1000 steps), time series +
+  guards every 50 steps;
+- ``runner_api``: as runner on the recorder's API path (used where the raw reads are refused):
+  C++ triggers, a full scan when one fires (shear checks within a budget) and every 50 steps;
 - ``step_loop``: a Python loop of ``O.step()`` with nothing else (the cost of driving YADE
   from Python at all, before any of our work);
+- ``runner_before``: as runner_api with the recorder of commit fcf6eeb (walls' contacts counted
+  after every step, attribute reads by ``attrgetter``), for a side-by-side comparison;
 - ``runner_events_every_50``: as runner with ``run.event_triggers: false`` (no per-step
   triggers; a full bond scan every 50 steps, events carry the step of that scan);
 - ``only_ctrl``, ``only_hooks``, ``only_watch``, ``only_record``: step_loop plus one part of
   the runner's work (controllers; hooks = rotational damping; ``Recorder.watch`` every step;
   time series + guards every 50 steps), to attribute the overhead;
-- ``runner_scan_every_step``: as runner with a full (vectorised) bond scan after every step;
+- ``runner_scan_every_step``: as runner with a full bond scan through the API after every
+  step;
 - ``legacy``: the previous runner (commit 47d21b5): rotational damping every 10 steps, Python
   loop over the bonds every 50 steps;
 - ``legacy_events_every_step``: legacy with its Python bond loop after every step.
@@ -39,6 +45,7 @@ import statistics
 import sys
 import tempfile
 import time
+from operator import attrgetter
 from pathlib import Path
 
 import numpy as np
@@ -70,8 +77,8 @@ def main(argv=None) -> int:
     ap.add_argument("--width", type=float, default=190.0)
     ap.add_argument("--height", type=float, default=120.0)
     ap.add_argument("--out", type=Path, required=True)
-    ap.add_argument("--variants", default="bare,step_loop,runner,runner_events_every_50,"
-                    "runner_scan_every_step,legacy")
+    ap.add_argument("--variants", default="bare,step_loop,runner,runner_api,runner_before,"
+                    "runner_events_every_50,runner_scan_every_step,legacy")
     ap.add_argument("--slow-variants", default="legacy_events_every_step",
                     help="run in the first round only (too slow to repeat)")
     ap.add_argument("--note", default="")
@@ -121,8 +128,13 @@ def main(argv=None) -> int:
 
     ALL = ("ctrl", "hooks", "watch", "record")
 
-    def ours(steps, scan_every_step=False, triggers=True, parts=ALL):
+    def ours(steps, scan_every_step=False, triggers=True, parts=ALL, before=False, api=False):
         rec.triggers = triggers
+        fast_getters, raw = (rec._is_real, rec._coh_broken), rec._raw
+        if api or before:  # the recorder's API path (its fallback when raw reads are refused)
+            rec._raw = None
+        if before:  # the recorder of commit fcf6eeb: attrgetter reads
+            rec._is_real, rec._coh_broken = attrgetter("isReal"), attrgetter("cohesionBroken")
         for c in ctrls:  # (for parts without "ctrl": the round's constant wall velocities)
             c.apply(O, O.iter)
         for _ in range(steps):
@@ -138,10 +150,16 @@ def main(argv=None) -> int:
             in_step[0] += clock() - t
             step = O.iter
             if "watch" in parts:
+                if before:  # ... and the walls' contacts counted after every step
+                    rec._last_total = -1
                 rec.watch(step, 1 if scan_every_step else 50)
             if "record" in parts and step % 50 == 0:
                 rec.record(step)
                 check_guards(rec, info, guards, step)
+        rec._is_real, rec._coh_broken = fast_getters
+        if raw is not None and rec._raw is None:
+            # bonds the API path dropped must leave the raw reader too: bind it afresh
+            rec._bind_raw()
 
     def legacy(steps, every):
         for _ in range(steps):
@@ -176,16 +194,18 @@ def main(argv=None) -> int:
             in_step[0] += clock() - t
 
     run = {"bare": bare, "runner": ours, "step_loop": step_loop,
-           "runner_scan_every_step": lambda s: ours(s, True),
+           "runner_scan_every_step": lambda s: ours(s, True, api=True),
            "runner_events_every_50": lambda s: ours(s, triggers=False),
+           "runner_api": lambda s: ours(s, api=True),
+           "runner_before": lambda s: ours(s, before=True),
            # one part of the runner's work at a time on top of step_loop (attribution)
            **{f"only_{p}": (lambda s, p=p: ours(s, parts=(p,))) for p in ALL},
            "legacy": lambda s: legacy(s, 50),
            "legacy_events_every_step": lambda s: legacy(s, 1)}
     bare(a.warmup)
     rec.rebind(O)
-    times = {}
-    scans = {}
+    times, scans, tokens = {}, {}, {}
+    print(f"[bench] bond reader: {rec.raw_reason}", flush=True)
     fast = a.variants.split(",")
     slow = [v for v in a.slow_variants.split(",") if v]
     for r in range(a.rounds):
@@ -194,15 +214,14 @@ def main(argv=None) -> int:
             # a run (a fresh budget per round made every round start with a burst of checks);
             # only the triggers' reference values are refreshed after the other variants' steps
             rec.rearm()
-            # the shear-check budget belongs to the per-step runner: other variants that call
-            # watch (scan every step, every 50) must not refill it between its rounds
-            tokens = rec._tokens
+            # each API-path variant has its own shear-check budget: other variants that call
+            # watch must not refill it between its rounds
+            rec._tokens = tokens.get(variant, rec.SHEAR_BURST)
             s0, t0, h0 = rec.n_scans, rec.n_trig_tensile, rec.n_trig_shear
             in_step[0] = 0.0
             t, c = time.perf_counter(), time.process_time()
             run[variant](a.steps)
-            if variant != "runner":
-                rec._tokens = tokens
+            tokens[variant] = rec._tokens
             times.setdefault(variant, []).append((time.perf_counter() - t, time.process_time() - c,
                                                   in_step[0]))
             scans.setdefault(variant, []).append(rec.n_scans - s0)

@@ -6,8 +6,9 @@ Files (see README "Run directory contract"):
   kinetic energy, active and broken bond counts, every ``record_every`` steps;
 - ``work/events.csv``: one row per broken bond: step (the scan that found it), ids, midpoint,
   unit normal (centre to centre), mode (``tensile`` if the pair no longer touches, else
-  ``shear``), found by :meth:`Recorder.watch` after every step (cheap C++ trigger, full scan
-  when it fires and at least every ``events_every`` steps);
+  ``shear``), found by :meth:`Recorder.watch` after every step: an exact scan of every bond
+  read from memory (:mod:`yade_scripts.raw_bonds`), or, where that cannot be trusted, YADE's
+  API behind cheap C++ triggers (full scan when one fires and every ``events_every`` steps);
 - ``snapshots/snap_<step>.npz``: ids, pos, radius, vel, angvel, ori (x, y, z, w), tag, bonds.
 
 On resume the CSVs are truncated to the checkpoint's step, so a resumed run's files equal an
@@ -22,9 +23,18 @@ from pathlib import Path
 
 import numpy as np
 
+from yade_scripts import raw_bonds
+
 _IS_REAL = attrgetter("isReal")
-_PHYS = attrgetter("phys")
 _COH_BROKEN = attrgetter("cohesionBroken")
+
+
+def _getter(obj, name: str, fallback):
+    """The property's own getter of ``obj``'s class (boost.python function): mapping it over
+    held references skips the attribute lookup, 10-15 % cheaper per bond than attrgetter
+    (measured on 51k bonds: isReal 3.2 vs 3.8 ms, cohesionBroken 7.9 vs 8.3 ms)."""
+    prop = getattr(type(obj), name, None)
+    return getattr(prop, "fget", None) or fallback
 
 
 class _Gone:
@@ -80,10 +90,13 @@ class Recorder:
         self.active = np.ones(len(self.bonds), dtype=bool)
         self._idx = np.zeros(0, dtype=np.int64)  # active bonds' indices, aligned with _refs
         self._refs, self._phys, self._law, self._wall_ids = [], [], None, []
-        self._last_real, self._last_dissip = 0, 0.0
+        self._last_total, self._last_real, self._last_dissip = -1, 0, 0.0
+        self._is_real, self._coh_broken = _IS_REAL, _COH_BROKEN
         self.n_scans = self.n_triggered = self.n_trig_tensile = self.n_trig_shear = 0
         self.n_deferred, self._pending, self._tokens = 0, False, self.SHEAR_BURST
         self.triggers = True  # per-step break triggers (run.event_triggers)
+        # raw memory reads of the bond states (exact per-step scan); None -> the API path
+        self.use_raw, self._raw, self.raw_reason, self.n_verified = True, None, "not bound", 0
         self.ts_path = self.work / "timeseries.csv"
         self.ev_path = self.work / "events.csv"
         self.ts_cols = ["step", "time"]
@@ -139,6 +152,15 @@ class Recorder:
         self._refs = [inter[int(i), int(j)] if inter.has(int(i), int(j)) else _GONE
                       for i, j in self.bonds[self._idx]]
         self._phys = [r.phys if r.isReal else _GONE for r in self._refs]
+        self._bind_raw()
+        # direct getters only when every held object is of the first one's class (a _GONE
+        # stand-in or another phys class falls back to attrgetter)
+        real = [r for r in self._refs if r is not _GONE]
+        self._is_real = (_getter(real[0], "isReal", _IS_REAL)
+                         if real and len(real) == len(self._refs) else _IS_REAL)
+        kinds = {type(p) for p in self._phys}
+        self._coh_broken = (_getter(self._phys[0], "cohesionBroken", _COH_BROKEN)
+                            if len(kinds) == 1 and _GONE not in self._phys else _COH_BROKEN)
         self._law = None
         for e in O.engines:
             if type(e).__name__ == "InteractionLoop":
@@ -153,17 +175,54 @@ class Recorder:
         # same checks and write the same events. The counters (meta.json) keep counting.
         self._pending, self._tokens = False, self.SHEAR_BURST
 
+    def _bind_raw(self) -> None:
+        """Order the held references by the Interaction's address (the raw scan then walks
+        memory forwards: 0.40-0.49 vs 0.51-0.65 ms per step at 51k bonds) and bind the raw
+        reader, or record why not (``raw_reason``, in meta.json)."""
+        self._raw = None
+        if not self.use_raw:
+            self.raw_reason = "disabled"
+            return
+        if not self._refs:
+            self.raw_reason = "no bonds"
+            return
+        try:
+            keys = [raw_bonds.address(r) if r is not _GONE else 0 for r in self._refs]
+        except (ValueError, TypeError, OverflowError) as exc:
+            self.raw_reason = f"layout probe failed: {exc}"
+            return
+        order = np.argsort(np.array(keys, dtype=np.uint64), kind="stable")
+        self._idx = self._idx[order]
+        self._refs = [self._refs[k] for k in order]
+        self._phys = [self._phys[k] for k in order]
+        self._raw, why = raw_bonds.bind(self._refs, self._phys)
+        self.raw_reason = why or "raw"
+
+    # the raw reads are compared with the API's over every bond this often (steps; ~12 ms at
+    # 51k bonds, 0.01 % of the steps' time); on a disagreement the run goes on with the API
+    VERIFY_EVERY = 1000
+
     def rearm(self) -> None:
         """Take the current interaction count and plastic dissipation as the triggers'
         reference (after steps run without :meth:`watch`, e.g. a benchmark's bare rounds)."""
+        self._last_total = -1  # forces the wall count at the next call
         self._last_real = self._count_real()
         self._last_dissip = self._law.plasticDissipation() if self._law is not None else 0.0
 
     def _count_real(self) -> int:
         """Real interactions not involving a wall (wall contacts open and close all the time
-        at force-controlled walls; counting them made ~5 % of steps trigger a scan)."""
+        at force-controlled walls; counting them made ~5 % of steps trigger a scan).
+        ``countReal`` every call (~0.4-0.5 ms at 66k interactions); the walls' contacts
+        (``withBody``, Python wrappers: ~0.05-0.12 ms for ~500 contacts) only when the total
+        changed: with the total unchanged the particle count is taken as unchanged. A wall
+        contact made in the same step as a bond breaks hides that break from the count, like
+        a new particle contact does; the backstop scan catches both."""
         inter = self.O.interactions
-        return inter.countReal() - sum(len(inter.withBody(w)) for w in self._wall_ids)
+        total = inter.countReal()
+        if total != self._last_total:
+            self._last_total = total
+            self._walls_real = sum(len(inter.withBody(w)) for w in self._wall_ids)
+        return total - self._walls_real
 
     # share of steps that may run a triggered shear check (token bucket, burst SHEAR_BURST): in
     # sliding phases the dissipation trigger fires at 45-70 % of steps (frictional contacts slide
@@ -174,7 +233,10 @@ class Recorder:
     SHEAR_BURST = 20.0
 
     def watch(self, step: int, every: int) -> int:
-        """Called after every step; records the bonds broken in it. Two cheap C++ triggers:
+        """Called after every step; records the bonds broken in it. With the raw reader
+        (:mod:`yade_scripts.raw_bonds`, the default where its layout checks pass) every bond
+        is checked after every step: each event carries the step of its break. Else (the API
+        path, ``raw_reason`` says why) two cheap C++ triggers:
         fewer real particle-particle interactions than after the last step (a bond broken in
         tension is erased; ``countReal`` ~0.01 us per interaction) -> the tensile check, always
         at once; more plastic shear dissipation in the CohesionMoment law (a bond broken in
@@ -189,6 +251,8 @@ class Recorder:
             return 0
         if not self.triggers:  # run.event_triggers false: a full scan every `every` steps only
             return self.scan_bonds(step) if step % every == 0 else 0
+        if self._raw is not None:  # exact: every bond, every step, from memory
+            return self.scan_bonds(step)
         n_real = self._count_real()
         dissip = self._law.plasticDissipation() if self._law is not None else 0.0
         tens, shear = n_real < self._last_real, dissip > self._last_dissip
@@ -216,21 +280,41 @@ class Recorder:
 
     def scan_bonds(self, step: int, tensile: bool = True, shear: bool = True) -> int:
         """Find bonds broken since the last scan; write one event each. Returns how many.
-        Broken = the bond's interaction is no longer real (``tensile`` check, ~0.1 us per
-        bond), or its cohesion broke (``shear`` check, ~0.2 us per bond); both read attributes
-        of the held references with C-level ``map`` (no per-bond lookup)."""
+        Broken = the bond's interaction is no longer real, or its cohesion broke. With the raw
+        reader both are read from memory for every bond (~0.01 us per bond; every
+        ``VERIFY_EVERY`` steps also through the API, which wins on a disagreement); else
+        through the API: the ``tensile`` check (~0.1 us per bond) and the ``shear`` check
+        (~0.2 us per bond) read attributes of the held references with C-level ``map``."""
         self.n_scans += 1
         refs = self._refs
         if not refs:
             return 0
-        keep = np.ones(len(refs), bool)
-        if tensile:
-            keep &= np.fromiter(map(_IS_REAL, refs), bool, len(refs))
-        if shear:
-            keep &= ~np.fromiter(map(_COH_BROKEN, self._phys), bool, len(refs))
-        gone = np.flatnonzero(~keep)
-        if not len(gone):
-            return 0
+        if self._raw is not None and step % self.VERIFY_EVERY == 0:
+            why = raw_bonds.verify(self._raw, refs, self._phys)
+            self.n_verified += 1
+            if why is not None:
+                print(f"[recorder] step {step}: {why}; bond states read through the API from "
+                      "now on", flush=True)
+                self._raw, self.raw_reason = None, f"step {step}: {why}"
+                tensile = shear = True
+                self.rearm()
+        if self._raw is not None:  # both kinds at once, exact
+            gone = self._raw.gone()
+            if not len(gone):
+                return 0
+            keep = np.ones(len(refs), bool)
+            keep[gone] = False
+        else:
+            keep = np.ones(len(refs), bool)
+            if tensile:
+                keep &= np.fromiter(map(self._is_real, refs), bool, len(refs))
+            if shear:
+                keep &= ~np.fromiter(map(self._coh_broken, self._phys), bool, len(refs))
+            gone = np.flatnonzero(~keep)
+            if not len(gone):
+                return 0
+        # one row per bond in bond order (the scan order is the bonds' memory order)
+        gone = gone[np.argsort(self._idx[gone], kind="stable")]
         O = self.O
         for k in gone:
             b = self._idx[k]
@@ -245,10 +329,13 @@ class Recorder:
             self._evw.writerow(
                 [step, i, j, 0.5 * (pi_[0] + pj[0]), 0.5 * (pi_[1] + pj[1]), nrm[0], nrm[1], mode]
             )
+        n_gone = len(gone)
         self._idx = self._idx[keep]
+        if self._raw is not None:  # addresses dropped together with the references
+            self._raw.keep(keep)
         self._refs = [r for r, k in zip(refs, keep, strict=True) if k]
         self._phys = [r for r, k in zip(self._phys, keep, strict=True) if k]
-        return len(gone)
+        return n_gone
 
     # -- time series -----------------------------------------------------------------------
     def record(self, step: int) -> dict:

@@ -283,7 +283,9 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
         "hook_seconds": {type(h).__name__: getattr(h, "seconds", None) for h in hooks},
         "bond_scans": {"scans": rec.n_scans, "triggered": rec.n_triggered,
                        "tensile_trigger": rec.n_trig_tensile, "shear_trigger": rec.n_trig_shear,
-                       "shear_deferred": rec.n_deferred},
+                       "shear_deferred": rec.n_deferred,
+                       # "raw": exact per-step memory reads; else why the API path was used
+                       "reader": rec.raw_reason, "raw_verified": rec.n_verified},
         **(stepper.meta() if stepper is not None else {}),
     }
 
