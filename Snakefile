@@ -18,10 +18,18 @@ import specs  # noqa: E402
 specs.validate_config(config)
 validate(config, str(ROOT / "workflow/schemas/config.schema.yaml"))
 
-PY = sys.executable  # the venv's interpreter: Debian python3.11, the one that loads YADE
+# the venv's interpreter (Debian python3.11, the one that loads YADE), named the same however
+# snakemake was started: `snakemake` runs as .venv/bin/python3.11, `python -m snakemake` as
+# .venv/bin/python, and PY is a tracked param: a different name re-ran every packing and run
+PY = specs.venv_python()
 specs.setup_environment(ROOT)  # PYTHONPATH, NUMBA_CACHE_DIR, OMP_WAIT_POLICY for every job
 
 PRESET = config["preset"]
+# runs live under results/runs/<preset>/: switching presets neither overwrites nor re-runs the
+# other preset's runs (tables and figures are remade from the chosen preset's runs)
+RUN_ROOT = specs.run_root(PRESET)
+for _moved in specs.migrate_flat_runs(Path.cwd()):  # runs of the former flat layout: kept
+    print(f"[workflow] moved run {_moved}", file=sys.stderr)
 RUNS = {(s, v): specs.resolve(config, s, v, PRESET)
         for s in config["scenes"] for v in config["scenes"][s]["variants"]}
 PACKINGS = {spec["packing_id"]: spec for spec in RUNS.values()}

@@ -102,3 +102,30 @@ def test_snakemake_stops_before_any_job(tmp_path):
     assert r.returncode != 0
     assert "material.viscosity = -3.0" in (r.stdout + r.stderr)
     assert not (tmp_path / "results").exists()
+
+
+def test_flat_run_dirs_move_under_their_preset(tmp_path):
+    """Runs of the layout before the preset was in the path (results/runs/<scene>/<variant>/)
+    move to results/runs/<preset>/<scene>/<variant>/ with their files; a run whose target
+    exists stays, and so does one without a readable spec."""
+    import json
+
+    runs = tmp_path / "results/runs"
+    flat = (("a", "v1", "quick"), ("a", "v2", "smoke"), ("b", "v1", "quick"))
+    for scene, variant, preset in flat:
+        d = runs / scene / variant
+        d.mkdir(parents=True)
+        (d / "spec.json").write_text(json.dumps({"preset": preset}))
+        (d / "meta.json").write_text(f'{{"status": "completed", "who": "{scene}/{variant}"}}')
+    (runs / "quick/b/v1").mkdir(parents=True)  # already there: b/v1 must not overwrite it
+    (runs / "c/v1").mkdir(parents=True)
+    (runs / "c/v1/spec.json").write_text("not json")
+    moved = specs.migrate_flat_runs(tmp_path)
+    assert sorted(moved) == ["results/runs/a/v1 -> results/runs/quick/a/v1",
+                             "results/runs/a/v2 -> results/runs/smoke/a/v2"]
+    assert json.loads((runs / "quick/a/v1/meta.json").read_text())["who"] == "a/v1"
+    assert json.loads((runs / "smoke/a/v2/meta.json").read_text())["who"] == "a/v2"
+    assert not (runs / "a").exists()  # emptied scene directory removed
+    assert (runs / "b/v1/meta.json").exists() and not (runs / "quick/b/v1/meta.json").exists()
+    assert (runs / "c/v1/spec.json").exists()
+    assert specs.migrate_flat_runs(tmp_path) == []  # a second call moves nothing

@@ -24,10 +24,16 @@ def test_smoke_workflow_produces_the_figure(tmp_path):
     summ = pd.read_csv(tmp_path / "results/tables/bonded_compression/c0.01_summary.csv")
     assert summ["peak_stress"].iloc[0] > 0 and summ["young_modulus"].iloc[0] > 0
     for v in ("c0.01", "c0.02"):
-        assert (tmp_path / f"results/runs/bonded_compression/{v}/meta.json").exists()
+        assert (tmp_path / f"results/runs/smoke/bonded_compression/{v}/meta.json").exists()
     # a second invocation finds everything up to date: nothing recomputed
     r2 = snakemake("--cores", "2", "--config", "preset=smoke", "--directory", str(tmp_path))
     assert r2.returncode == 0 and "Nothing to be done" in (r2.stdout + r2.stderr)
+    # another preset plans its own runs beside these (results/runs/quick/...), never over them
+    fig = "results/figures/fig_calib_compression.png"
+    r3 = snakemake("-n", "--config", "preset=quick", "--directory", str(tmp_path), fig)
+    out3 = r3.stdout + r3.stderr
+    assert r3.returncode == 0 and "results/runs/quick/bonded_compression/c0.01/meta.json" in out3
+    assert "results/runs/smoke/" not in out3
 
 
 def test_per_figure_target_builds_only_what_it_needs(tmp_path):

@@ -351,15 +351,74 @@ def figure_scenes(config: dict, family: str) -> dict[str, str]:
     }
 
 
+# where the runs of the chosen preset live: results/runs/<preset>/<scene>/<variant>/ (set by the
+# Snakefile). The preset is part of the path so that runs of another preset are neither
+# overwritten nor re-run when the preset changes.
+RUN_ROOT = "results/runs/quick"
+
+
+def run_root(preset: str) -> str:
+    """``results/runs/<preset>``, made the root of :func:`family_run_files` and
+    :func:`scene_run_files`."""
+    global RUN_ROOT
+    RUN_ROOT = f"results/runs/{preset}"
+    return RUN_ROOT
+
+
+def migrate_flat_runs(root: Path, presets=("smoke", "quick", "paper")) -> list[str]:
+    """Move run directories of the former layout, ``results/runs/<scene>/<variant>/``, to
+    ``results/runs/<preset>/<scene>/<variant>/`` (the preset read from their spec.json), so
+    that runs made before the preset was part of the path are kept, not re-run. A directory
+    whose target exists, or without a readable spec, is left where it is. Returns what moved."""
+    import json
+    import shutil
+
+    runs, moved = Path(root) / "results" / "runs", []
+    if not runs.is_dir():
+        return moved
+    for spec_path in sorted(runs.glob("*/*/spec.json")):
+        run = spec_path.parent
+        if run.parent.name in presets:  # already results/runs/<preset>/<scene>/...
+            continue
+        try:
+            preset = json.loads(spec_path.read_text())["preset"]
+        except (OSError, ValueError, KeyError):
+            continue
+        target = runs / preset / run.parent.name / run.name
+        if preset not in presets or target.exists():
+            continue
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.move(str(run), str(target))
+        moved.append(f"{run.relative_to(root)} -> {target.relative_to(root)}")
+    for scene_dir in runs.iterdir():  # the emptied scene directories
+        if scene_dir.name not in presets and scene_dir.is_dir() and not any(scene_dir.iterdir()):
+            scene_dir.rmdir()
+    return moved
+
+
+def venv_python() -> str:
+    """``<sys.prefix>/bin/python3.<minor>`` if it exists (the venv's own versioned name), else
+    ``sys.executable``: one spelling of the interpreter whatever name started this process."""
+    import sys
+
+    versioned = Path(sys.prefix) / "bin" / f"python{sys.version_info[0]}.{sys.version_info[1]}"
+    return str(versioned) if versioned.exists() else sys.executable
+
+
+def run_path(name: str) -> str:
+    """``results/runs/<preset>/{scene}/{variant}/<name>``, with the wildcards, for rules."""
+    return f"{RUN_ROOT}/{{scene}}/{{variant}}/{name}"
+
+
 def family_run_files(runs: dict, family: str, name: str) -> list[str]:
-    """``results/runs/<scene>/<variant>/<name>`` of every resolved run of ``family``."""
-    return [f"results/runs/{s}/{v}/{name}" for (s, v), spec in runs.items()
+    """``results/runs/<preset>/<scene>/<variant>/<name>`` of every resolved run of ``family``."""
+    return [f"{RUN_ROOT}/{s}/{v}/{name}" for (s, v), spec in runs.items()
             if spec["family"] == family]
 
 
 def scene_run_files(scene: str, variants, name: str) -> list[str]:
-    """``results/runs/<scene>/<variant>/<name>`` for the given variants."""
-    return [f"results/runs/{scene}/{v}/{name}" for v in variants]
+    """``results/runs/<preset>/<scene>/<variant>/<name>`` for the given variants."""
+    return [f"{RUN_ROOT}/{scene}/{v}/{name}" for v in variants]
 
 
 # chapter 7 figures (issue 6): structure-type variant shown by Figs 7-6..7-8, cohesion prefix of

@@ -5,7 +5,8 @@ Usage: python yade_scripts/bench_overhead.py --threads N --steps S --out CSV [--
 
 One scene is built once (bonding step and a warm-up not timed); the variants then run in
 interleaved rounds of S steps on the same, continuing scene (bare, ours, bare, ours, ...), so
-that load from other jobs on a shared machine hits all variants alike. Per variant the CSV gets
+that load from other jobs on a shared machine hits all variants alike; the order turns by one
+variant each round, since the loaded scene's step gets dearer as it goes. Per variant the CSV gets
 the best round's wall and process CPU time (columns variant, particles, bonds, threads, steps,
 rounds, wall_s, cpu_s, us_per_particle_step, us_per_particle_step_cpu, overhead_vs_bare,
 overhead_vs_bare_cpu), and, measured inside each round, the time of our Python between steps
@@ -209,7 +210,10 @@ def main(argv=None) -> int:
     fast = a.variants.split(",")
     slow = [v for v in a.slow_variants.split(",") if v]
     for r in range(a.rounds):
-        for variant in fast + (slow if r == 0 else []):
+        # the scene stiffens as it is loaded (a step costs up to 1.5x more by the last round),
+        # so the order of the variants turns by one each round: no variant always runs first
+        k = r % len(fast)
+        for variant in fast[k:] + fast[:k] + (slow if r == 0 else []):
             # the bond references and the shear-check budget carry over between rounds, as in
             # a run (a fresh budget per round made every round start with a burst of checks);
             # only the triggers' reference values are refreshed after the other variants' steps

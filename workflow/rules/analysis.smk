@@ -3,9 +3,9 @@
 
 rule stress_strain:
     input:
-        spec="results/runs/{scene}/{variant}/spec.json",
-        meta="results/runs/{scene}/{variant}/meta.json",
-        ts="results/runs/{scene}/{variant}/timeseries.csv",
+        spec=specs.run_path("spec.json"),
+        meta=specs.run_path("meta.json"),
+        ts=specs.run_path("timeseries.csv"),
     output:
         table="results/tables/{scene}/{variant}_stress_strain.csv",
         summary="results/tables/{scene}/{variant}_summary.csv",

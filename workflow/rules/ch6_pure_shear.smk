@@ -60,7 +60,7 @@ CH6_INTERVALS = {"smoke": [1, 2], "quick": [1, 2, 4, 8], "paper": [1, 2, 4, 8]}
 
 rule ch6_coupling_benchmark:
     input:
-        spec=f"results/runs/{CH6}/mu1000_s100/spec.json",
+        spec=f"{RUN_ROOT}/{CH6}/mu1000_s100/spec.json",
     output:
         "results/benchmarks/coupling.csv",
     params:
@@ -80,7 +80,7 @@ rule ch6_coupling_benchmark:
 
 rule ch6_extremes:
     input:
-        spec=f"results/runs/{CH6}/mu1000_s100/spec.json",
+        spec=f"{RUN_ROOT}/{CH6}/mu1000_s100/spec.json",
     output:
         "results/benchmarks/coupling_extremes.csv",
     params:

@@ -58,9 +58,9 @@ rule ch7_fidelity_table:
 
 rule ch7_run_analysis:
     input:
-        meta="results/runs/{scene}/{variant}/meta.json",
-        events="results/runs/{scene}/{variant}/events.csv",
-        series="results/runs/{scene}/{variant}/timeseries.csv",
+        meta=specs.run_path("meta.json"),
+        events=specs.run_path("events.csv"),
+        series=specs.run_path("timeseries.csv"),
     output:
         summary="results/tables/ch7/{scene}/{variant}/summary.json",
         traces="results/tables/ch7/{scene}/{variant}/traces.csv",
@@ -110,7 +110,7 @@ rule fig_7_05:
 rule fig_7_06_08:
     # evolution of one structure type: 7-6 pinch-and-swell, 7-7 drawn, 7-8 torn
     input:
-        metas=lambda wc: [f"results/runs/ch7_structure/{specs.CH7_EVOLUTION[wc.n]}/meta.json"],
+        metas=lambda wc: [f"{RUN_ROOT}/ch7_structure/{specs.CH7_EVOLUTION[wc.n]}/meta.json"],
     output:
         "results/figures/fig_7_{n}.png",
     wildcard_constraints:
@@ -126,7 +126,7 @@ rule fig_7_06_08:
 
 rule fig_7_10:
     input:
-        metas=[f"results/runs/ch7_cohesion/{v}/meta.json" for v in CH7_VARIANTS["ch7_cohesion"]
+        metas=[f"{RUN_ROOT}/ch7_cohesion/{v}/meta.json" for v in CH7_VARIANTS["ch7_cohesion"]
                if v.endswith(".s1")],
     output:
         "results/figures/fig_7_10.png",
@@ -143,7 +143,7 @@ rule fig_7_11:
     input:
         runs="results/tables/ch7_runs.csv",
         materials="results/calibration/materials.csv",
-        example=f"results/runs/ch7_cohesion/{CH7_VARIANTS['ch7_cohesion'][0]}/meta.json",
+        example=f"{RUN_ROOT}/ch7_cohesion/{CH7_VARIANTS['ch7_cohesion'][0]}/meta.json",
     output:
         "results/figures/fig_7_11.png",
     params:
@@ -161,7 +161,7 @@ rule fig_7_16:
     input:
         traces=[f"results/tables/ch7/{s}/{v}/traces.csv" for s, v in CH7_RUNS
                 if s not in ("ch7_elastic", "ch7_double")],
-        example=f"results/runs/ch7_matrix/{CH7_VARIANTS['ch7_matrix'][0]}/meta.json",
+        example=f"{RUN_ROOT}/ch7_matrix/{CH7_VARIANTS['ch7_matrix'][0]}/meta.json",
     output:
         "results/figures/fig_7_16.png",
     params:
@@ -180,7 +180,7 @@ rule fig_7_20_21:
         rotation=lambda wc: [f"results/tables/ch7/ch7_rotation/{v}/rotation.csv"
                              for v in CH7_VARIANTS["ch7_rotation"]
                              if v.startswith(specs.CH7_ROTATION[wc.n]) and v.endswith(".s1")],
-        metas=lambda wc: [f"results/runs/ch7_rotation/{v}/meta.json"
+        metas=lambda wc: [f"{RUN_ROOT}/ch7_rotation/{v}/meta.json"
                           for v in CH7_VARIANTS["ch7_rotation"]
                           if v.startswith(specs.CH7_ROTATION[wc.n]) and v.endswith(".s1")],
     output:
@@ -213,7 +213,7 @@ rule fig_7_17:
     input:
         traces=[f"results/tables/ch7/ch7_elastic/{v}/traces.csv"
                 for v in CH7_VARIANTS["ch7_elastic"]],
-        example=f"results/runs/ch7_elastic/{CH7_VARIANTS['ch7_elastic'][0]}/meta.json",
+        example=f"{RUN_ROOT}/ch7_elastic/{CH7_VARIANTS['ch7_elastic'][0]}/meta.json",
     output:
         "results/figures/fig_7_17.png",
     params:
@@ -264,7 +264,7 @@ rule fig_7_13:
     input:
         runs="results/tables/ch7_runs.csv",
         materials="results/calibration/materials.csv",
-        example=f"results/runs/ch7_confining/{CH7_VARIANTS['ch7_confining'][0]}/meta.json",
+        example=f"{RUN_ROOT}/ch7_confining/{CH7_VARIANTS['ch7_confining'][0]}/meta.json",
     output:
         "results/figures/fig_7_13.png",
     params:

@@ -8,34 +8,34 @@ localrules:
 
 rule spec:
     output:
-        "results/runs/{scene}/{variant}/spec.json",
+        specs.run_path("spec.json"),
     params:
         spec=lambda wc: RUNS[(wc.scene, wc.variant)],
     log:
-        "results/runs/{scene}/{variant}/spec.log",
+        specs.run_path("spec.log"),
     script:
         "../scripts/write_spec.py"
 
 
 rule simulate:
     input:
-        spec="results/runs/{scene}/{variant}/spec.json",
+        spec=specs.run_path("spec.json"),
         packing=lambda wc: (
             [f"results/packings/{RUNS[(wc.scene, wc.variant)]['packing_id']}.npz"]
             if RUNS[(wc.scene, wc.variant)]["packing_id"]
             else []
         ),
     output:
-        meta="results/runs/{scene}/{variant}/meta.json",
-        timeseries="results/runs/{scene}/{variant}/timeseries.csv",
-        events="results/runs/{scene}/{variant}/events.csv",
+        meta=specs.run_path("meta.json"),
+        timeseries=specs.run_path("timeseries.csv"),
+        events=specs.run_path("events.csv"),
     params:
         out=lambda wc, output: str(Path(output.meta).parent),
         script=ROOT / "yade_scripts/run_scene.py",
         py=PY,
         packing=lambda wc, input: f"--packing {input.packing}" if input.packing else "",
     log:
-        "results/runs/{scene}/{variant}/run.log",
+        specs.run_path("run.log"),
     threads: config.get("threads_per_run", 1)
     resources:
         mem_mb=8000,
