@@ -367,6 +367,65 @@ def case_watch_vs_scan():
     return out
 
 
+def case_raw_fallback():
+    """The raw reader's safety net: a recorder whose cohesionBroken offset is made wrong after
+    binding (it points at a byte that is not 0) must notice at its first scan, go on through
+    the API and write the same events as a recorder on the API path from the start."""
+    import tempfile
+    from pathlib import Path as _P
+
+    import yaml
+
+    from workflow import specs
+    from yade_scripts import raw_bonds
+    from yade_scripts.packing import generate
+    from yade_scripts.recorder import Recorder
+    from yade_scripts.scenes import FAMILIES
+
+    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    spec = specs.resolve(cfg, "bonded_calibration_biaxial", "s0.01", "smoke")
+    spec["loading"].update({"strain_rate": 1.0e-3, "t0": 0, "t1": 500})
+    pk = generate(spec["packing"]["width"], spec["packing"]["height"], spec["packing"]["r_min"],
+                  spec["packing"]["r_max"], spec["seed"])
+    build, attach, hooks_of = FAMILIES["bonded_biaxial"][:3]
+    O.reset()
+    info = build(spec, O, pk)
+    O.step()
+    mat.finish_bonding(O, info.get("bond_constants"))
+    ctrls = attach(spec, info)
+    hooks = hooks_of(spec, info, O)
+    walls = {k: tuple(v) for k, v in info["walls"].items()}
+    recs = []
+    for use_raw in (True, False):
+        r = Recorder(O, _P(tempfile.mkdtemp()), walls, info["particle_ids"], np.array(info["tags"]))
+        r.use_raw = use_raw
+        r.open(None)
+        r.init_bonds()
+        recs.append(r)
+    bad, api = recs
+    bound = bad.raw_reason
+    og, op, oc = bad._raw.offsets
+    phys0 = raw_bonds._bytes(raw_bonds.address(bad._phys[0]), 256)
+    wrong = int(next(k for k in range(8, 256) if phys0[k] != 0 and k != oc))
+    bad._raw.offsets = (og, op, wrong)
+    steps = int(sys.argv[2]) if len(sys.argv) > 2 else 8000
+    first = O.iter + 1  # the first step watched
+    for _ in range(steps):
+        for c in ctrls:
+            c.apply(O, O.iter)
+        for h in hooks:
+            h.apply(O, O.iter)
+        O.step()
+        bad.watch(O.iter, 25)
+        api.watch(O.iter, 25)
+    out = {"bound": bound, "reason": bad.raw_reason, "steps": steps, "first": first}
+    for name, r in (("bad", bad), ("api", api)):
+        r.close()
+        rows = (r.ev_path).read_text().splitlines()[1:]
+        out[name] = [[int(v) for v in row.split(",")[:3]] for row in rows]
+    return out
+
+
 def case_shear_walls():
     """controllers.simple_shear and sub_simple_shear on an empty box with one bonded row disc
     per shear wall: wall paths, side-wall angles, rows moving with their walls, and (sub-simple)

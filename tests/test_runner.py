@@ -195,3 +195,17 @@ def test_watch_finds_every_break_of_a_failing_sample():
     interval = {(a, b): s for s, a, b in r["interval"]}
     assert set(interval) == set(ref)
     assert all(interval[k] == -(-ref[k] // 25) * 25 for k in ref)
+
+
+def test_wrong_raw_reads_fall_back_to_the_api_without_a_false_event():
+    """A raw reader made wrong on purpose (cohesionBroken offset moved to a byte that is not 0)
+    is caught at its first scan, before any event is written; the run goes on through the API
+    and writes exactly the events of a recorder on the API path from the start."""
+    from test_dem_materials import run_case
+
+    r = run_case("raw_fallback")
+    assert r["bound"] == "raw"
+    assert r["reason"].startswith(f"step {r['first']}: raw reads call "), r["reason"]
+    assert "intact bonds broken" in r["reason"]
+    assert len(r["api"]) > 20  # the sample failed
+    assert r["bad"] == r["api"]

@@ -302,6 +302,18 @@ class Recorder:
             gone = self._raw.gone()
             if not len(gone):
                 return 0
+            # a break is written only if the API agrees (~0.5 us per broken bond): a wrong
+            # raw read can never invent an event; a missed one shows at the next full check
+            wrong = [int(k) for k in gone
+                     if refs[k].isReal and not self._phys[k].cohesionBroken]
+            if wrong:
+                why = (f"raw reads call {len(wrong)} intact bonds broken (bond indices "
+                       f"{self._idx[wrong[:3]].tolist()})")
+                print(f"[recorder] step {step}: {why}; bond states read through the API from "
+                      "now on", flush=True)
+                self._raw, self.raw_reason = None, f"step {step}: {why}"
+                self.rearm()
+                return self.scan_bonds(step)
             keep = np.ones(len(refs), bool)
             keep[gone] = False
         else:
