@@ -305,13 +305,10 @@ def case_rolling_resistance():
     return out
 
 
-def case_watch_vs_scan():
-    """A smoke biaxial test to past its peak with four recorders on the same scene: one as the
-    runner uses it (Recorder.watch after every step with the raw memory reader), one on the
-    API path (triggers, shear-check budget, backstop every 25 steps), one with
-    run.event_triggers false (a full scan every 25 steps) and one scanning every bond through
-    the API after every step (the reference). Returns the four event lists (step, id1, id2),
-    the API recorder's counters and the raw recorder's reader state."""
+def _failing_biaxial(use_raw: tuple) -> tuple:
+    """A smoke biaxial sample at 5x the smoke rate (past its peak, bonds breaking in tension and
+    in shear, within 15k steps), bonded, with one recorder per entry of ``use_raw`` (raw memory
+    reader on / off). Returns (controllers, hooks, recorders)."""
     import tempfile
     from pathlib import Path as _P
 
@@ -324,7 +321,6 @@ def case_watch_vs_scan():
 
     cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
     spec = specs.resolve(cfg, "bonded_calibration_biaxial", "s0.01", "smoke")
-    # 5x the smoke rate: past the peak, with bonds breaking in tension and in shear, in 15k steps
     spec["loading"].update({"strain_rate": 1.0e-3, "t0": 0, "t1": 500})
     pk = generate(spec["packing"]["width"], spec["packing"]["height"], spec["packing"]["r_min"],
                   spec["packing"]["r_max"], spec["seed"])
@@ -337,21 +333,43 @@ def case_watch_vs_scan():
     hooks = hooks_of(spec, info, O)
     walls = {k: tuple(v) for k, v in info["walls"].items()}
     recs = []
-    for use_raw in (True, False, False, False):
+    for raw in use_raw:
         r = Recorder(O, _P(tempfile.mkdtemp()), walls, info["particle_ids"], np.array(info["tags"]))
-        r.use_raw = use_raw
+        r.use_raw = raw
         r.open(None)
         r.init_bonds()
         recs.append(r)
+    return ctrls, hooks, recs
+
+
+def _step(ctrls, hooks) -> None:
+    for c in ctrls:
+        c.apply(O, O.iter)
+    for h in hooks:
+        h.apply(O, O.iter)
+    O.step()
+
+
+def _events(rec) -> list:
+    """(step, id1, id2) of every event the recorder wrote."""
+    rec.close()
+    rows = rec.ev_path.read_text().splitlines()[1:]
+    return [[int(v) for v in row.split(",")[:3]] for row in rows]
+
+
+def case_watch_vs_scan():
+    """A smoke biaxial test to past its peak with four recorders on the same scene: one as the
+    runner uses it (Recorder.watch after every step with the raw memory reader), one on the
+    API path (triggers, shear-check budget, backstop every 25 steps), one with
+    run.event_triggers false (a full scan every 25 steps) and one scanning every bond through
+    the API after every step (the reference). Returns the four event lists (step, id1, id2),
+    the API recorder's counters and the raw recorder's reader state."""
+    ctrls, hooks, recs = _failing_biaxial((True, False, False, False))
     raw, watch, ref, interval = recs
     interval.triggers = False  # run.event_triggers: false
     steps = int(sys.argv[2]) if len(sys.argv) > 2 else 12000
     for _ in range(steps):
-        for c in ctrls:
-            c.apply(O, O.iter)
-        for h in hooks:
-            h.apply(O, O.iter)
-        O.step()
+        _step(ctrls, hooks)
         raw.watch(O.iter, 25)
         watch.watch(O.iter, 25)
         interval.watch(O.iter, 25)
@@ -361,9 +379,7 @@ def case_watch_vs_scan():
            "raw_reason": raw.raw_reason, "raw_verified": raw.n_verified,
            "api_reasons": [r.raw_reason for r in (watch, ref, interval)]}
     for name, r in (("raw", raw), ("watch", watch), ("ref", ref), ("interval", interval)):
-        r.close()
-        rows = (r.ev_path).read_text().splitlines()[1:]
-        out[name] = [[int(v) for v in row.split(",")[:3]] for row in rows]
+        out[name] = _events(r)
     return out
 
 
@@ -371,37 +387,9 @@ def case_raw_fallback():
     """The raw reader's safety net: a recorder whose cohesionBroken offset is made wrong after
     binding (it points at a byte that is not 0) must notice at its first scan, go on through
     the API and write the same events as a recorder on the API path from the start."""
-    import tempfile
-    from pathlib import Path as _P
-
-    import yaml
-
-    from workflow import specs
     from yade_scripts import raw_bonds
-    from yade_scripts.packing import generate
-    from yade_scripts.recorder import Recorder
-    from yade_scripts.scenes import FAMILIES
 
-    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
-    spec = specs.resolve(cfg, "bonded_calibration_biaxial", "s0.01", "smoke")
-    spec["loading"].update({"strain_rate": 1.0e-3, "t0": 0, "t1": 500})
-    pk = generate(spec["packing"]["width"], spec["packing"]["height"], spec["packing"]["r_min"],
-                  spec["packing"]["r_max"], spec["seed"])
-    build, attach, hooks_of = FAMILIES["bonded_biaxial"][:3]
-    O.reset()
-    info = build(spec, O, pk)
-    O.step()
-    mat.finish_bonding(O, info.get("bond_constants"))
-    ctrls = attach(spec, info)
-    hooks = hooks_of(spec, info, O)
-    walls = {k: tuple(v) for k, v in info["walls"].items()}
-    recs = []
-    for use_raw in (True, False):
-        r = Recorder(O, _P(tempfile.mkdtemp()), walls, info["particle_ids"], np.array(info["tags"]))
-        r.use_raw = use_raw
-        r.open(None)
-        r.init_bonds()
-        recs.append(r)
+    ctrls, hooks, recs = _failing_biaxial((True, False))
     bad, api = recs
     bound = bad.raw_reason
     og, op, oc = bad._raw.offsets
@@ -411,18 +399,12 @@ def case_raw_fallback():
     steps = int(sys.argv[2]) if len(sys.argv) > 2 else 8000
     first = O.iter + 1  # the first step watched
     for _ in range(steps):
-        for c in ctrls:
-            c.apply(O, O.iter)
-        for h in hooks:
-            h.apply(O, O.iter)
-        O.step()
+        _step(ctrls, hooks)
         bad.watch(O.iter, 25)
         api.watch(O.iter, 25)
     out = {"bound": bound, "reason": bad.raw_reason, "steps": steps, "first": first}
     for name, r in (("bad", bad), ("api", api)):
-        r.close()
-        rows = (r.ev_path).read_text().splitlines()[1:]
-        out[name] = [[int(v) for v in row.split(",")[:3]] for row in rows]
+        out[name] = _events(r)
     return out
 
 
