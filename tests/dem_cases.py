@@ -408,6 +408,49 @@ def case_raw_fallback():
     return out
 
 
+def case_remade_bond():
+    """A bond broken in tension whose pair touches again before the next scan (scans every
+    100000 steps): the same Interaction is real again with a new, cohesionless phys. The raw
+    reader must still call the bond broken (its phys was remade) and say tensile; a scan
+    through the API sees a real interaction and an intact held phys, and misses it."""
+    import tempfile
+    from pathlib import Path as _P
+
+    from yade_scripts.recorder import Recorder
+
+    a, b = _bonded_pair(0.5, 0.5, 0.99, (1.0, 0.3, 0.01, 0.6))
+    recs = []
+    for use_raw in (True, False):
+        r = Recorder(O, _P(tempfile.mkdtemp()), {}, [a, b], np.zeros(2, int))
+        r.use_raw, r.triggers = use_raw, False
+        r.open(None)
+        r.init_bonds()
+        recs.append(r)
+    held = O.interactions[a, b]
+    O.bodies[b].state.vel = (1e-2, 0, 0)  # pull until the bond breaks in tension
+    k = 0
+    while held.isReal and k < 100000:
+        O.step()
+        k += 1
+    broke_at = O.iter
+    O.bodies[b].state.vel = (-1e-2, 0, 0)  # push back until the pair touches again
+    while not held.isReal and k < 200000:
+        O.step()
+        k += 1
+    O.bodies[b].state.vel = (0, 0, 0)
+    O.step()
+    same = O.interactions.has(a, b) and O.interactions[a, b] is not None
+    new_phys_broken = bool(O.interactions[a, b].phys.cohesionBroken) if held.isReal else None
+    n = [r.watch(O.iter, 100000) + r.scan_bonds(O.iter) for r in recs]
+    out = {"broke_at": broke_at, "retouched": bool(held.isReal), "same_pair": bool(same),
+           "new_phys_cohesion_broken": new_phys_broken, "found": n,
+           "reasons": [r.raw_reason for r in recs]}
+    for name, r in zip(("raw", "api"), recs, strict=True):
+        r.close()
+        out[name] = [row.split(",") for row in r.ev_path.read_text().splitlines()[1:]]
+    return out
+
+
 def case_shear_walls():
     """controllers.simple_shear and sub_simple_shear on an empty box with one bonded row disc
     per shear wall: wall paths, side-wall angles, rows moving with their walls, and (sub-simple)

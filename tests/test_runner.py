@@ -209,3 +209,19 @@ def test_wrong_raw_reads_fall_back_to_the_api_without_a_false_event():
     assert "intact bonds broken" in r["reason"]
     assert len(r["api"]) > 20  # the sample failed
     assert r["bad"] == r["api"]
+
+
+def test_bond_remade_after_a_tensile_break_is_not_missed():
+    """Two bonded discs pulled apart until the bond breaks in tension, then pushed back into
+    contact before any scan: the same interaction is real again with a new, cohesionless phys.
+    The raw reader reports the break as tensile; a scan through the API misses it (documented
+    limitation of the API path with scans every events_every steps)."""
+    from test_dem_materials import run_case
+
+    r = run_case("remade_bond")
+    assert r["retouched"] and r["same_pair"] and r["new_phys_cohesion_broken"] is True
+    assert r["reasons"] == ["raw", "disabled"]
+    assert r["found"] == [1, 0]
+    (ev,) = r["raw"]
+    assert ev[1:3] == ["0", "1"] and ev[7] == "tensile" and int(ev[0]) > r["broke_at"]
+    assert r["api"] == []

@@ -12,7 +12,9 @@ in a numba loop costs ~0.4-0.5 ms per step for 51k bonds (sorted by address), le
 What is read, per bond (YADE 2023.02a, Debian, x86-64; the layout is discovered and checked,
 never assumed):
 - the Interaction's ``geom`` and ``phys`` shared pointers: both non-null <=> ``isReal``
-  (a tensile break resets both: ``InteractionContainer::requestErase``);
+  (a tensile break resets both: ``InteractionContainer::requestErase``), and ``phys`` must still
+  be the bond's own object (a pair that broke in tension and touched again later has a new,
+  cohesionless phys: through the API that bond looks intact to a scan that comes later);
 - the bond's own CohFrictPhys ``cohesionBroken`` byte (a shear break sets it).
 
 The C++ object behind a Python wrapper is found through boost.python's instance layout
@@ -72,12 +74,14 @@ def _load_u8(typingctx, addr):
 @njit(cache=True)
 def _gone(inter_addr, phys_addr, off_geom, off_phys, off_coh, out):
     """Indices k of bonds that are no longer intact: interaction address 0 (no interaction),
-    geom or phys pointer null (not real), or cohesionBroken set. Writes them to ``out[:n]``,
-    returns n. No allocation."""
+    geom pointer null (not real), phys pointer not the bond's phys (null: not real; another:
+    remade after a break), or the bond's cohesionBroken set. Writes them to ``out[:n]``,
+    returns n. No allocation; only the held objects are dereferenced."""
     n = 0
     for k in range(inter_addr.shape[0]):
         a = inter_addr[k]
-        if (a == 0 or _load_u64(a + off_geom) == 0 or _load_u64(a + off_phys) == 0
+        if (a == 0 or _load_u64(a + off_geom) == 0
+                or _load_u64(a + off_phys) != phys_addr[k]
                 or _load_u8(phys_addr[k] + off_coh) != 0):
             out[n] = k
             n += 1
@@ -200,18 +204,28 @@ _COH_BROKEN = attrgetter("cohesionBroken")
 
 
 def api_gone(refs: list, phys: list) -> np.ndarray:
-    """The same answer as :meth:`RawBondReader.gone` through YADE's Python API."""
+    """Bonds no longer real or with cohesionBroken, through YADE's Python API (a bond whose
+    pair was remade with a new phys is not among them: see :func:`api_broken`)."""
     ok = np.fromiter(map(_IS_REAL, refs), bool, len(refs))
     ok &= ~np.fromiter(map(_COH_BROKEN, phys), bool, len(refs))
     return np.flatnonzero(~ok)
 
 
+def api_broken(ref, phys, phys_addr: int) -> bool:
+    """The API's verdict on one bond, with the same three conditions as the raw scan."""
+    return (not ref.isReal or phys.cohesionBroken
+            or (ref.phys is not None and address(ref.phys) != phys_addr))
+
+
 def verify(reader: RawBondReader, refs: list, phys: list) -> str | None:
-    """None if the raw reads equal the API's for every bond, else the disagreement."""
+    """None if the raw reads equal the API's for every bond, else the disagreement. (The
+    whole list is read through the API for real-ness and cohesionBroken; the few bonds the
+    raw scan alone calls broken must have had their phys remade.)"""
     raw, api = reader.gone().copy(), api_gone(refs, phys)
-    if len(reader) != len(refs) or not np.array_equal(raw, api):
-        extra = np.setdiff1d(raw, api)[:3].tolist()
-        missed = np.setdiff1d(api, raw)[:3].tolist()
+    missed = np.setdiff1d(api, raw)
+    extra = [int(k) for k in np.setdiff1d(raw, api)
+             if not api_broken(refs[k], phys[k], int(reader.phys_addr[k]))]
+    if len(reader) != len(refs) or len(missed) or extra:
         return (f"raw and API bond states disagree ({len(raw)} vs {len(api)} broken; raw only "
-                f"{extra}, API only {missed})")
+                f"{extra[:3]}, API only {missed[:3].tolist()})")
     return None

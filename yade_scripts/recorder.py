@@ -304,8 +304,8 @@ class Recorder:
                 return 0
             # a break is written only if the API agrees (~0.5 us per broken bond): a wrong
             # raw read can never invent an event; a missed one shows at the next full check
-            wrong = [int(k) for k in gone
-                     if refs[k].isReal and not self._phys[k].cohesionBroken]
+            wrong = [int(k) for k in gone if not raw_bonds.api_broken(
+                refs[k], self._phys[k], int(self._raw.phys_addr[k]))]
             if wrong:
                 why = (f"raw reads call {len(wrong)} intact bonds broken (bond indices "
                        f"{self._idx[wrong[:3]].tolist()})")
@@ -337,7 +337,10 @@ class Recorder:
             dist = float(np.hypot(*d))
             nrm = d / dist if dist > 0 else d
             touching = dist < O.bodies[i].shape.radius + O.bodies[j].shape.radius
-            mode = "shear" if (refs[k].isReal and touching) else "tensile"
+            # a pair remade after a tensile break (raw reads only: new phys) broke in tension
+            remade = (self._raw is not None and refs[k].isReal
+                      and raw_bonds.address(refs[k].phys) != int(self._raw.phys_addr[k]))
+            mode = "shear" if (refs[k].isReal and touching and not remade) else "tensile"
             self._evw.writerow(
                 [step, i, j, 0.5 * (pi_[0] + pj[0]), 0.5 * (pi_[1] + pj[1]), nrm[0], nrm[1], mode]
             )
