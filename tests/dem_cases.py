@@ -250,8 +250,18 @@ def case_guards():
     out["heavy_slow"] = verdict()
     O.bodies[ids[4]].state.vel = (0, 0, 0)
     O.bodies[ids[2]].state.pos = (4.0, 1.5, 0)
-    out["outside"] = verdict()
+    out["outside"] = verdict()  # outside and at rest: not a fragment flying off
+    O.bodies[ids[2]].state.vel = (0.2, -0.5, 0)
+    out["outside_inwards"] = verdict()  # beyond y1 but moving back in
+    O.bodies[ids[2]].state.vel = (0.2, 1.01, 0)
+    out["outside_fast"] = verdict()  # moving out, faster than max_speed
+    O.bodies[ids[2]].state.vel = (-0.2, 0.5, 0)
+    out["thrown_off"] = verdict()  # moving out, slow, touching nothing: ejected, run goes on
+    out["ejected"] = {str(k): v for k, v in rec.ejected.items()}
+    out["thrown_off_again"] = verdict()  # not reported twice
     O.bodies[ids[2]].state.pos = (4.0, 0.0, 0)
+    O.bodies[ids[2]].state.vel = (0, 0, 0)
+    rec.ejected.clear()
     O.bodies[ids[3]].state.vel = (float("nan"), 0, 0)
     out["nan"] = verdict()
     out["ids"] = ids

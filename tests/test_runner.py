@@ -167,6 +167,14 @@ def test_cheap_guard_test_never_hides_a_failure():
     # energy above the bound but every disc below max_speed: not clear, yet no failure
     assert r["heavy_slow"] == [False, "ok"]
     assert r["outside"][0] is False and f"particle id {ids[2]} left the domain" in r["outside"][1]
+    # a fragment thrown off (outside, moving out below max_speed, touching nothing) is recorded
+    # and the run goes on; moving back in, or too fast, it is still a failure
+    assert f"particle id {ids[2]} left the domain" in r["outside_inwards"][1]
+    assert "velocity [0.2, -0.5]" in r["outside_inwards"][1]
+    assert "left the domain" in r["outside_fast"][1]
+    assert "velocity [0.2, 1.01]" in r["outside_fast"][1]
+    assert r["thrown_off"] == [False, "ok"] and r["ejected"] == {str(ids[2]): 7}
+    assert r["thrown_off_again"] == [False, "ok"]
     assert r["nan"][0] is False and f"non-finite state at step 7, particle id {ids[3]}" \
         in r["nan"][1]
 

@@ -130,14 +130,22 @@ class RawBondReader:
         self._out = self._out[: len(self.inter_addr)]
 
 
-def _interaction_offsets(inter) -> tuple[int, int]:
-    """Byte offsets of the geom and phys shared pointers inside a real Interaction."""
-    words = _words(address(inter), _SCAN_INTERACTION)
-    g = np.flatnonzero(words == np.uint64(address(inter.geom)))
-    p = np.flatnonzero(words == np.uint64(address(inter.phys)))
-    if len(g) != 1 or len(p) != 1:
-        raise ValueError(f"geom/phys pointers found {len(g)}/{len(p)} times in an Interaction")
-    return int(g[0]) * 8, int(p[0]) * 8
+def _interaction_offsets(inters) -> tuple[int, int]:
+    """Byte offsets of the geom and phys shared pointers inside a real Interaction: the word
+    offsets where each interaction holds its own geom (phys) pointer, intersected over the
+    probes. (The window read is larger than the object, so one interaction alone may show the
+    value again in the memory after it: seen in the quick bonded_compression scene, which
+    then fell back to the API path until the offsets were intersected.)"""
+    geom = phys = None
+    for inter in inters:
+        words = _words(address(inter), _SCAN_INTERACTION)
+        g = set(np.flatnonzero(words == np.uint64(address(inter.geom))).tolist())
+        p = set(np.flatnonzero(words == np.uint64(address(inter.phys))).tolist())
+        geom, phys = (g, p) if geom is None else (geom & g, phys & p)
+    if geom is None or len(geom) != 1 or len(phys) != 1:
+        raise ValueError(f"geom/phys pointers at {sorted(geom or ())}/{sorted(phys or ())} "
+                         "words in every probed Interaction (need exactly one each)")
+    return 8 * geom.pop(), 8 * phys.pop()
 
 
 def _cohesion_offset(phys) -> int:
@@ -181,10 +189,7 @@ def bind(refs: list, phys: list) -> tuple[RawBondReader | None, str]:
         if not intact:
             return None, "no intact bond to probe the layout"
         probes = intact[:: max(1, len(intact) // 16)][:16]
-        offs = {_interaction_offsets(refs[k]) for k in probes}
-        if len(offs) != 1:
-            return None, f"geom/phys offsets differ between interactions: {sorted(offs)}"
-        off_geom, off_phys = offs.pop()
+        off_geom, off_phys = _interaction_offsets([refs[k] for k in probes])
         off_coh = _cohesion_offset(phys[intact[0]])
         realset = set(real)
         inter_addr = [address(r) if k in realset else 0 for k, r in enumerate(refs)]

@@ -95,6 +95,7 @@ class Recorder:
         self.n_scans = self.n_triggered = self.n_trig_tensile = self.n_trig_shear = 0
         self.n_deferred, self._pending, self._tokens = 0, False, self.SHEAR_BURST
         self.triggers = True  # per-step break triggers (run.event_triggers)
+        self.ejected: dict[int, int] = {}  # particle id -> step found thrown off (guards)
         # raw memory reads of the bond states (exact per-step scan); None -> the API path
         self.use_raw, self._raw, self.raw_reason, self.n_verified = True, None, "not bound", 0
         self.ts_path = self.work / "timeseries.csv"

@@ -101,6 +101,17 @@ def guards_clear(rec, info, guards) -> bool:
         and hi[1] <= y1
 
 
+def _no_gravity(O) -> bool:
+    """True if no NewtonIntegrator of the scene applies gravity."""
+    return all(sum(g * g for g in e.gravity) == 0.0 for e in O.engines
+               if type(e).__name__ == "NewtonIntegrator")
+
+
+def _partners(O, pid: int) -> set:
+    """Ids of the bodies in real interactions with ``pid`` (walls included)."""
+    return {i.id2 if i.id1 == pid else i.id1 for i in O.interactions.withBody(pid)}
+
+
 def check_guards(rec, info, guards, step: int) -> None:
     """Raise Diverged naming the cause, the step and a particle id. The exact per-particle
     check runs only when :func:`guards_clear` cannot rule a failure out."""
@@ -113,12 +124,33 @@ def check_guards(rec, info, guards, step: int) -> None:
         k = int(np.flatnonzero(bad)[0])
         raise Diverged(f"non-finite state at step {step}, particle id {rec.ids[k]}")
     x0, x1, y0, y1 = info["domain"]
-    out = (pos[:, 0] < x0) | (pos[:, 0] > x1) | (pos[:, 1] < y0) | (pos[:, 1] > y1)
-    if out.any():
-        k = int(np.flatnonzero(out)[0])
-        raise Diverged(f"particle id {rec.ids[k]} left the domain {info['domain']} at step "
-                       f"{step} (position {pos[k, :2].tolist()})")
+    lo_x, hi_x, lo_y, hi_y = pos[:, 0] < x0, pos[:, 0] > x1, pos[:, 1] < y0, pos[:, 1] > y1
+    out = lo_x | hi_x | lo_y | hi_y
     speed = np.sqrt((vel**2).sum(axis=1))
+    if out.any():
+        # a fragment thrown off a free surface (e.g. the sides of an unconfined sample) is
+        # physics, not divergence: outside the domain, slower than max_speed, moving outwards
+        # across every face it is beyond, touching nothing but other such particles, and no
+        # gravity: it moves on a straight line away and never touches the sample again. It is
+        # recorded (rec.ejected -> meta.json) and left alone; anything else there diverged.
+        away = ((~lo_x | (vel[:, 0] < 0)) & (~hi_x | (vel[:, 0] > 0))
+                & (~lo_y | (vel[:, 1] < 0)) & (~hi_y | (vel[:, 1] > 0)))
+        leaving = out & away & (speed <= guards["max_speed"]) & _no_gravity(rec.O)
+        gone = {rec.ids[k] for k in np.flatnonzero(leaving)}
+        for k in np.flatnonzero(out):
+            pid = rec.ids[k]
+            if pid in rec.ejected:
+                continue
+            why = "" if pid in gone else f", velocity {vel[k, :2].tolist()}"
+            if pid in gone and not _partners(rec.O, pid) <= gone:
+                why = f", touching {sorted(_partners(rec.O, pid) - gone)[:3]}"
+            if why:
+                raise Diverged(f"particle id {pid} left the domain {info['domain']} at step "
+                               f"{step} (position {pos[k, :2].tolist()}{why})")
+            rec.ejected[pid] = step
+            print(f"[run] step {step}: particle id {pid} thrown off the sample (position "
+                  f"{pos[k, :2].tolist()}, speed {speed[k]:.3g}): recorded as ejected",
+                  flush=True)
     k = int(np.argmax(speed))
     if speed[k] > guards["max_speed"]:
         raise Diverged(f"kinetic blow-up at step {step}: particle id {rec.ids[k]} speed "
@@ -196,6 +228,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                    rows=info.get("rows"))
     if side:
         rec.active[:] = np.array(side["active"], dtype=bool)
+        rec.ejected = {int(k): int(v) for k, v in side.get("ejected", {}).items()}
         rec.rebind(O)
     rec.open(resume_step)
     # the step budget also bounds the wall time: refuse a run that cannot finish in time
@@ -243,6 +276,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                 write_json(ckdir / f"{name}.json", {
                     "step": step, "spec_hash": spec_hash(spec), "info": info,
                     "bonds": rec.bonds.tolist(), "active": rec.active.tolist(),
+                    "ejected": rec.ejected,
                 })
                 per_ck = 3 if stepper is not None else 2
                 for old in sorted(ckdir.glob("ckpt_*"))[:-per_ck * r["keep_checkpoints"]]:
@@ -286,6 +320,8 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                        "shear_deferred": rec.n_deferred,
                        # "raw": exact per-step memory reads; else why the API path was used
                        "reader": rec.raw_reason, "raw_verified": rec.n_verified},
+        # particles thrown off the sample (guards): id -> step it was found outside the domain
+        "ejected": {str(k): v for k, v in sorted(rec.ejected.items())},
         **(stepper.meta() if stepper is not None else {}),
     }
 
