@@ -204,15 +204,15 @@ def bind(refs: list, phys: list) -> tuple[RawBondReader | None, str]:
     return (reader, "") if why is None else (None, why)
 
 
-_IS_REAL = attrgetter("isReal")
-_COH_BROKEN = attrgetter("cohesionBroken")
+IS_REAL = attrgetter("isReal")  # the API reads (also the recorder's API path)
+COH_BROKEN = attrgetter("cohesionBroken")
 
 
 def api_gone(refs: list, phys: list) -> np.ndarray:
     """Bonds no longer real or with cohesionBroken, through YADE's Python API (a bond whose
     pair was remade with a new phys is not among them: see :func:`api_broken`)."""
-    ok = np.fromiter(map(_IS_REAL, refs), bool, len(refs))
-    ok &= ~np.fromiter(map(_COH_BROKEN, phys), bool, len(refs))
+    ok = np.fromiter(map(IS_REAL, refs), bool, len(refs))
+    ok &= ~np.fromiter(map(COH_BROKEN, phys), bool, len(refs))
     return np.flatnonzero(~ok)
 
 

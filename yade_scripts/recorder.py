@@ -18,15 +18,13 @@ uninterrupted run's.
 from __future__ import annotations
 
 import csv
-from operator import attrgetter
 from pathlib import Path
 
 import numpy as np
 
 from yade_scripts import raw_bonds
 
-_IS_REAL = attrgetter("isReal")
-_COH_BROKEN = attrgetter("cohesionBroken")
+_IS_REAL, _COH_BROKEN = raw_bonds.IS_REAL, raw_bonds.COH_BROKEN
 
 
 def _getter(obj, name: str, fallback):
@@ -203,6 +201,13 @@ class Recorder:
     # 51k bonds, 0.01 % of the steps' time); on a disagreement the run goes on with the API
     VERIFY_EVERY = 1000
 
+    def _fall_back(self, step: int, why: str) -> None:
+        """Leave the raw reads for the rest of the run (API path, triggers re-armed)."""
+        print(f"[recorder] step {step}: {why}; bond states read through the API from now on",
+              flush=True)
+        self._raw, self.raw_reason = None, f"step {step}: {why}"
+        self.rearm()
+
     def rearm(self) -> None:
         """Take the current interaction count and plastic dissipation as the triggers'
         reference (after steps run without :meth:`watch`, e.g. a benchmark's bare rounds)."""
@@ -294,11 +299,8 @@ class Recorder:
             why = raw_bonds.verify(self._raw, refs, self._phys)
             self.n_verified += 1
             if why is not None:
-                print(f"[recorder] step {step}: {why}; bond states read through the API from "
-                      "now on", flush=True)
-                self._raw, self.raw_reason = None, f"step {step}: {why}"
+                self._fall_back(step, why)
                 tensile = shear = True
-                self.rearm()
         if self._raw is not None:  # both kinds at once, exact
             gone = self._raw.gone()
             if not len(gone):
@@ -308,12 +310,8 @@ class Recorder:
             wrong = [int(k) for k in gone if not raw_bonds.api_broken(
                 refs[k], self._phys[k], int(self._raw.phys_addr[k]))]
             if wrong:
-                why = (f"raw reads call {len(wrong)} intact bonds broken (bond indices "
-                       f"{self._idx[wrong[:3]].tolist()})")
-                print(f"[recorder] step {step}: {why}; bond states read through the API from "
-                      "now on", flush=True)
-                self._raw, self.raw_reason = None, f"step {step}: {why}"
-                self.rearm()
+                self._fall_back(step, f"raw reads call {len(wrong)} intact bonds broken "
+                                      f"(bond indices {self._idx[wrong[:3]].tolist()})")
                 return self.scan_bonds(step)
             keep = np.ones(len(refs), bool)
             keep[gone] = False
