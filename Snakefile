@@ -3,36 +3,37 @@
 import sys
 from pathlib import Path
 
-from snakemake.utils import min_version, validate
+from snakemake.utils import min_version
 
 min_version("9.0")
 
 ROOT = Path(workflow.basedir)
 
-# the repository's config (also under --directory); --configfile/--config override it
+# the repository's config (also under --directory); --configfile/--config override it. The
+# catalogue of scenes lives in the files config.yaml includes (one per chapter).
 configfile: str(ROOT / "config.yaml")
-sys.path.insert(0, str(ROOT / "workflow"))
-import specs  # noqa: E402
+sys.path.insert(0, str(ROOT))
+from workflow import specs  # noqa: E402
+from workflow.environment import setup_environment, venv_python  # noqa: E402
+from workflow.runs import RunPaths  # noqa: E402
 
-# friendly check first (names the key and the allowed range), then Snakemake's own validation
+config.update(specs.with_includes(config, ROOT))
+# the schema (workflow/schemas/config.schema.yaml, its family list from the registry) and every
+# grid point and resolved spec, before any job: the message names the key and the allowed range
 specs.validate_config(config)
-validate(config, str(ROOT / "workflow/schemas/config.schema.yaml"))
 
-# the venv's interpreter (Debian python3.11, the one that loads YADE), named the same however
-# snakemake was started: `snakemake` runs as .venv/bin/python3.11, `python -m snakemake` as
-# .venv/bin/python, and PY is a tracked param: a different name re-ran every packing and run
-PY = specs.venv_python()
-specs.setup_environment(ROOT)  # PYTHONPATH, NUMBA_CACHE_DIR, OMP_WAIT_POLICY for every job
+# the venv's interpreter by the name PATH finds it under (no absolute path in tracked params:
+# moving the checkout re-runs nothing)
+PY = venv_python()
+setup_environment(ROOT)  # PYTHONPATH, NUMBA_CACHE_DIR, OMP_WAIT_POLICY for every job
 
 PRESET = config["preset"]
 # runs live under results/runs/<preset>/: switching presets neither overwrites nor re-runs the
 # other preset's runs (tables and figures are remade from the chosen preset's runs)
-RUN_ROOT = specs.run_root(PRESET)
-for _moved in specs.migrate_flat_runs(Path.cwd()):  # runs of the former flat layout: kept
-    print(f"[workflow] moved run {_moved}", file=sys.stderr)
-RUNS = {(s, v): specs.resolve(config, s, v, PRESET)
-        for s in config["scenes"] for v in config["scenes"][s]["variants"]}
-PACKINGS = {spec["packing_id"]: spec for spec in RUNS.values()}
+PATHS = RunPaths(PRESET)
+RUN_ROOT = PATHS.root
+RUNS = specs.resolve_all(config, PRESET)
+PACKINGS = {spec["packing_id"]: spec for spec in RUNS.values() if spec["packing_id"]}
 
 
 include: "workflow/rules/packing.smk"
@@ -50,8 +51,7 @@ rule all:
     # sph_benchmarks, results/benchmarks/dem_overhead.csv, results/benchmarks/coupling.csv)
     default_target: True
     input:
-        [f"results/figures/{sc['figure']}.png" for sc in config["scenes"].values()
-         if sc["family"] == "bonded_compression" and "figure" in sc],
+        [f"results/figures/{fig}.png" for fig in specs.figure_scenes(config, "bonded_compression")],
         "results/calibration/materials.csv",
         "results/tables/viscosity_6_3.csv",
         "results/figures/fig_6_6.png",

@@ -2,7 +2,7 @@
 
 A group is a set of YADE bodies that moves with its wall along the wall normal (axis ``axis[g]``,
 outward sign ``sign[g]``) while sliding freely along it under the fluid forces. The scene's
-stepper (``yade_scripts/scenes_coupled.PureShearStepper``) calls these once per coupling
+stepper (``scenes/ch6_3.PureShearStepper``) calls these once per coupling
 interval instead of numpy fancy indexing (which cost ~0.1 ms per step in Python overhead at the
 quick resolution, measured, comparable to the whole force hand-back).
 """

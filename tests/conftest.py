@@ -28,7 +28,7 @@ def run_env() -> dict:
 def small_packing(tmp_path_factory) -> Path:
     """A 16 x 32 packing (~300 discs), generated once per session through the CLI."""
     out = tmp_path_factory.mktemp("packing") / "p.npz"
-    subprocess.run([PY, str(ROOT / "yade_scripts/make_packing.py"), "--width", "16", "--height",
+    subprocess.run([PY, str(ROOT / "packing/make_packing.py"), "--width", "16", "--height",
                     "32", "--r-min", "0.2", "--r-max", "1.0", "--seed", "7", "--out", str(out)],
                    check=True, env=run_env(), capture_output=True, timeout=300)
     return out
@@ -36,10 +36,10 @@ def small_packing(tmp_path_factory) -> Path:
 
 def small_spec(**run) -> dict:
     """A resolved bonded-compression spec from config.yaml's smoke preset, run keys overridden."""
-    import specs
-    import yaml
 
-    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    from workflow import specs
+
+    cfg = specs.load_config()
     spec = specs.resolve(cfg, "bonded_compression", "c0.01", "smoke")
     spec["packing"].update({"width": 16.0, "height": 32.0})
     spec["run"].update(run)
@@ -49,7 +49,7 @@ def small_spec(**run) -> dict:
 def run_scene(spec: dict, packing: Path, out: Path, wait: bool = True, **kw):
     sp = out.parent / f"{out.name}_spec.json"
     sp.write_text(json.dumps(spec))
-    cmd = [PY, str(ROOT / "yade_scripts/run_scene.py"), "--spec", str(sp), "--packing",
+    cmd = [PY, str(ROOT / "scenes/run_scene.py"), "--spec", str(sp), "--packing",
            str(packing), "--out", str(out), "--threads", "1"]
     if not wait:
         return subprocess.Popen(cmd, env=run_env(), stdout=subprocess.PIPE,

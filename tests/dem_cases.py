@@ -19,7 +19,10 @@ from yade_scripts.yade_env import import_yade  # noqa: E402
 import_yade(threads=1, pypi_vtk=False)
 from yade import O, utils  # noqa: E402
 
+from yade_scripts import bonds  # noqa: E402
 from yade_scripts import controllers as ctl  # noqa: E402
+from yade_scripts import engines as eng  # noqa: E402
+from yade_scripts import hooks as hk  # noqa: E402
 from yade_scripts import materials as mat  # noqa: E402
 
 
@@ -53,10 +56,10 @@ def _bonded_pair(ra, rb, xb, constants, material_kw=None, **engine_kw):
     bm = mat.bonded_material(O, E, nu, 1.0, C, tphi, **(material_kw or {}))
     a = _disc(0.0, 0.0, ra, bm)
     b = _disc(xb, 0.0, rb, bm)
-    O.engines = mat.bonded_engines(1.1, 0.0, **engine_kw)
+    O.engines = eng.bonded_engines(1.1, 0.0, **engine_kw)
     O.dt = 1e-3
     O.step()
-    mat.finish_bonding(O, {"young": E, "poisson": nu, "cohesion": C, "tan_phi": tphi})
+    bonds.finish_bonding(O, {"young": E, "poisson": nu, "cohesion": C, "tan_phi": tphi})
     for i in (a, b):
         O.bodies[i].state.blockedDOFs = "xyzXYZ"
         O.bodies[i].state.vel = (0, 0, 0)
@@ -67,14 +70,14 @@ def case_dashpot_two():
     """Two overlapping matrix discs: hook force vs the formula, and the force YADE applies."""
     O.reset()
     m = mat.matrix_material(O, 1.0)
-    a = _disc(0.0, 0.0, 0.5, m, mask=mat.MATRIX_MASK)
-    b = _disc(0.6, 0.35, 0.3, m, mask=mat.MATRIX_MASK)
+    a = _disc(0.0, 0.0, 0.5, m, mask=eng.MATRIX_MASK)
+    b = _disc(0.6, 0.35, 0.3, m, mask=eng.MATRIX_MASK)
     O.bodies[a].state.vel = (0.1, 0.05, 0)
     O.bodies[b].state.vel = (-0.02, 0.03, 0)
-    O.engines = mat.matrix_engines()
+    O.engines = eng.matrix_engines()
     O.dt = 1e-3
     k, alpha = 1.0, 0.1
-    hook = mat.ViscousMatrixHook(O, [a, b], k, alpha, 1.0)
+    hook = hk.ViscousMatrixHook(O, [a, b], k, alpha, 1.0)
     st0 = _state([a, b])
     dvec = st0[0, :2] - st0[1, :2]
     d = float(np.linalg.norm(dvec))
@@ -97,20 +100,20 @@ def case_matrix_cluster():
     dissipation, and the hook's cost per disc-step."""
     import time
 
-    from yade_scripts.packing import generate
+    from packing.generate import generate
 
     O.reset()
     m = mat.matrix_material(O, 1.0)
     p = generate(30.0, 30.0, 0.2, 1.0, seed=2, log=lambda *_: None)
     # zero-overlap start: elastic energy 0, so a dissipative model must end with less KE
-    ids = [_disc(x, y, r, m, mask=mat.MATRIX_MASK)
+    ids = [_disc(x, y, r, m, mask=eng.MATRIX_MASK)
            for (x, y), r in zip(p["pos"], p["radius"], strict=True)]
     rng = np.random.default_rng(0)
     for i in ids:
         O.bodies[i].state.vel = (*rng.normal(0, 1e-2, 2), 0.0)
-    O.engines = mat.matrix_engines()
+    O.engines = eng.matrix_engines()
     O.dt = 0.04
-    hook = mat.ViscousMatrixHook(O, ids, 1.0, 0.1, 1.0)
+    hook = hk.ViscousMatrixHook(O, ids, 1.0, 0.1, 1.0)
     mass = np.array([O.bodies[i].state.mass for i in ids])
 
     def mom_ke():
@@ -142,10 +145,10 @@ def case_brittle_beam():
     a = _disc(0.0, 0.0, 0.5, bm)
     b = _disc(0.8, 0.0, 0.3, bm)
     c = _disc(0.0, 0.9, 0.4, bm)
-    O.engines = mat.bonded_engines(1.1, 0.0)
+    O.engines = eng.bonded_engines(1.1, 0.0)
     O.dt = 1e-3
     O.step()
-    n_set = mat.finish_bonding(O, {"young": E, "poisson": nu, "cohesion": C, "tan_phi": tphi})
+    n_set = bonds.finish_bonding(O, {"young": E, "poisson": nu, "cohesion": C, "tan_phi": tphi})
     phys = [i.phys for i in O.interactions if i.isReal]
     consts = [[p.kn, p.ks, p.kr, p.ktw, p.normalAdhesion, p.shearAdhesion] for p in phys]
     # pull b away from a along x at constant slow speed; a fixed, c fixed
@@ -187,13 +190,13 @@ def case_bond_watch():
         a = _disc(0.0, 0.0, 0.5, bm)
         b = _disc(0.78 if mode == "shear" else 0.8, 0.0, 0.3, bm)
         c = _disc(0.0, 0.9, 0.4, bm)
-        O.engines = mat.bonded_engines(1.1, 0.0)
+        O.engines = eng.bonded_engines(1.1, 0.0)
         O.dt = 1e-3
         tmp = tempfile.mkdtemp()
         rec = Recorder(O, _P(tmp), {}, [a, b, c], np.zeros(3))
         rec.open(None)
         O.step()
-        mat.finish_bonding(O, {"young": E, "poisson": nu, "cohesion": C, "tan_phi": tphi})
+        bonds.finish_bonding(O, {"young": E, "poisson": nu, "cohesion": C, "tan_phi": tphi})
         rec.init_bonds()
         for i in (a, b, c):
             O.bodies[i].state.blockedDOFs = "xyzXYZ"
@@ -221,13 +224,13 @@ def case_guards():
     import tempfile
     from pathlib import Path as _P
 
+    from scenes.run_scene import Diverged, check_guards, guards_clear
     from yade_scripts.recorder import Recorder
-    from yade_scripts.run_scene import Diverged, check_guards, guards_clear
 
     O.reset()
     m = mat.bonded_material(O, 1.0, 0.3, 1.0, 0.01, 0.6)
     ids = [_disc(2.0 * k, 0.0, 0.2 + 0.2 * k, m) for k in range(5)]
-    O.engines = mat.bonded_engines(1.0, 0.0)
+    O.engines = eng.bonded_engines(1.0, 0.0)
     O.dt = 1e-3
     rec = Recorder(O, _P(tempfile.mkdtemp()), {}, ids, np.zeros(5))
     info = {"domain": (-1.0, 10.0, -1.0, 1.0)}
@@ -322,25 +325,23 @@ def _failing_biaxial(use_raw: tuple) -> tuple:
     import tempfile
     from pathlib import Path as _P
 
-    import yaml
-
+    from packing.generate import generate
+    from scenes.registry import family
     from workflow import specs
-    from yade_scripts.packing import generate
     from yade_scripts.recorder import Recorder
-    from yade_scripts.scenes import FAMILIES
 
-    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg = specs.load_config()
     spec = specs.resolve(cfg, "bonded_calibration_biaxial", "s0.01", "smoke")
     spec["loading"].update({"strain_rate": 1.0e-3, "t0": 0, "t1": 500})
     pk = generate(spec["packing"]["width"], spec["packing"]["height"], spec["packing"]["r_min"],
                   spec["packing"]["r_max"], spec["seed"])
-    build, attach, hooks_of = FAMILIES["bonded_biaxial"][:3]
+    fam = family("bonded_biaxial")
     O.reset()
-    info = build(spec, O, pk)
+    info = fam.build(spec, O, pk)
     O.step()
-    mat.finish_bonding(O, info.get("bond_constants"))
-    ctrls = attach(spec, info)
-    hooks = hooks_of(spec, info, O)
+    bonds.finish_bonding(O, info.get("bond_constants"))
+    ctrls = fam.attach(spec, info)
+    hooks = fam.hooks(spec, info, O)
     walls = {k: tuple(v) for k, v in info["walls"].items()}
     recs = []
     for raw in use_raw:
@@ -470,7 +471,7 @@ def case_shear_walls():
         O.reset()
         wm = mat.wall_material(O, 1.0)
         dm = mat.matrix_material(O, 1.0)
-        O.engines = mat.matrix_engines()
+        O.engines = eng.matrix_engines()
         O.dt = 0.01
         dyn = mode == "sub_simple"
         left = ctl.make_wall(O, (-1, 0, 0), (1, 10, 2), wm, dynamic=False, axis=0)
@@ -563,7 +564,7 @@ def case_walls():
     O.reset()
     wm = mat.wall_material(O, 1.0)
     dm = mat.matrix_material(O, 1.0)
-    O.engines = mat.matrix_engines()
+    O.engines = eng.matrix_engines()
     O.dt = 0.01
     left = ctl.make_wall(O, (-1, 5, 0), (1, 10, 2), wm, dynamic=False, axis=0)
     right = ctl.make_wall(O, (21, 5, 0), (1, 10, 2), wm, dynamic=False, axis=0)

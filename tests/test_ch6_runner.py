@@ -1,4 +1,4 @@
-"""The ch. 6.3 coupled pure-shear scene through the one runner (yade_scripts/run_scene.py) at
+"""The ch. 6.3 coupled pure-shear scene through the one runner (scenes/run_scene.py) at
 smoke size: run directory contract, stepper checkpoints (npz next to the YADE checkpoint),
 refusal up front, the measured viscosity, and that DEM-only scenes load no SPH code."""
 
@@ -11,29 +11,29 @@ import time
 
 import pandas as pd
 import pytest
-import specs
-import yaml
 from conftest import PY, ROOT, run_env
 
 from analysis.pure_shear import run_summary
+from scenes.ch6_3 import sph_pure_shear_plan
+from workflow import specs
 
 pytestmark = pytest.mark.yade
 
 
 def smoke_spec(variant="mu1000_s100", **over) -> dict:
-    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    config = specs.load_config()
     spec = specs.resolve(config, "ch6_pure_shear", variant, "smoke")
     for k, v in over.items():
         blk, key = k.split(".")
         spec[blk][key] = v
-    spec["run"]["steps"] = specs.sph_pure_shear_plan(spec)["steps"]
+    spec["run"]["steps"] = sph_pure_shear_plan(spec)["steps"]
     return spec
 
 
 def run(spec, out):
     out.mkdir(parents=True, exist_ok=True)
     (out / "spec.json").write_text(json.dumps(spec))
-    return subprocess.run([PY, str(ROOT / "yade_scripts/run_scene.py"), "--spec",
+    return subprocess.run([PY, str(ROOT / "scenes/run_scene.py"), "--spec",
                            str(out / "spec.json"), "--out", str(out)], cwd=ROOT, env=run_env(),
                           capture_output=True, text=True, timeout=300)
 
@@ -95,7 +95,7 @@ def test_stepper_checkpoints_and_resume(tmp_path):
     out = tmp_path / "k"
     out.mkdir()
     (out / "spec.json").write_text(json.dumps(spec))
-    proc = subprocess.Popen([PY, str(ROOT / "yade_scripts/run_scene.py"), "--spec",
+    proc = subprocess.Popen([PY, str(ROOT / "scenes/run_scene.py"), "--spec",
                              str(out / "spec.json"), "--out", str(out)], cwd=ROOT, env=run_env(),
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     side = out / "work" / "checkpoints" / "ckpt_000000200.json"
@@ -117,7 +117,7 @@ def test_refused_up_front_with_estimated_steps(tmp_path):
     spec["fluid"].pop("reynolds")
     spec["fluid"]["density"] = 1000.0  # the thesis's density: no scaling
     spec["run"]["max_steps"] = 20000
-    spec["run"]["steps"] = specs.sph_pure_shear_plan(spec)["steps"]
+    spec["run"]["steps"] = sph_pure_shear_plan(spec)["steps"]
     r = run(spec, tmp_path / "r")
     assert r.returncode == 2, r.stdout[-2000:]
     cause = json.loads((tmp_path / "r" / "FAILED.json").read_text())["cause"]
@@ -125,8 +125,8 @@ def test_refused_up_front_with_estimated_steps(tmp_path):
 
 
 def test_dem_only_scene_loads_no_sph_code():
-    code = (f"import sys; sys.path.insert(0, {str(ROOT)!r}); import yade_scripts.scenes as s; "
-            "assert 'sph_pure_shear' in s.FAMILIES; "
+    code = (f"import sys; sys.path.insert(0, {str(ROOT)!r}); from scenes.registry import families; "
+            "assert 'sph_pure_shear' in families(); "
             "bad = [m for m in sys.modules if m.startswith('sph_plugin')]; "
             "assert not bad, bad; print('ok')")
     r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=run_env(),

@@ -11,19 +11,19 @@ import subprocess
 import numpy as np
 import pandas as pd
 import pytest
-import specs
-import yaml
 from conftest import PY, ROOT, run_env
 
 from analysis.boudinage import monotone_increasing, run_summary
 from analysis.run_io import load_events, load_snapshots, load_timeseries
+from workflow import specs
+from yade_scripts.timestep import scene_dt
 
 CH7 = ["ch7_structure", "ch7_cohesion", "ch7_rotation", "ch7_ends", "ch7_elastic", "ch7_matrix",
        "ch7_double", "ch7_confining", "ch7_large", "ch7_fidelity"]
 
 
 def config():
-    return yaml.safe_load((ROOT / "config.yaml").read_text())
+    return specs.load_config()
 
 
 def test_ch7_scenes_resolve_every_preset():
@@ -35,7 +35,7 @@ def test_ch7_scenes_resolve_every_preset():
                 spec = specs.resolve(cfg, s, v, preset)
                 ld = spec["loading"]
                 nt = 0.5 * (ld["t0"] + ld["t1"]) + ld["final_strain"] / (
-                    ld["strain_rate"] * specs.scene_dt(spec))
+                    ld["strain_rate"] * scene_dt(spec))
                 assert spec["run"]["steps"] == int(np.ceil(nt))
     paper = specs.resolve(cfg, "ch7_structure", "c0.1_f0.01", "paper")
     assert paper["packing"]["width"] == 800 and paper["geometry"]["thickness"] == 20
@@ -82,7 +82,7 @@ def run_tiny(spec, tmp_path, name="run"):
     p = spec["packing"]
     pk = tmp_path / "p.npz"
     if not pk.exists():
-        subprocess.run([PY, str(ROOT / "yade_scripts/make_packing.py"), "--width",
+        subprocess.run([PY, str(ROOT / "packing/make_packing.py"), "--width",
                         str(p["width"]), "--height", str(p["height"]), "--r-min",
                         str(p["r_min"]), "--r-max", str(p["r_max"]), "--seed",
                         str(spec["seed"]), "--out", str(pk)], check=True, env=run_env(),
@@ -90,7 +90,7 @@ def run_tiny(spec, tmp_path, name="run"):
     out = tmp_path / name
     out.mkdir()
     (out / "spec.json").write_text(json.dumps(spec))
-    r = subprocess.run([PY, str(ROOT / "yade_scripts/run_scene.py"), "--spec",
+    r = subprocess.run([PY, str(ROOT / "scenes/run_scene.py"), "--spec",
                         str(out / "spec.json"), "--packing", str(pk), "--out", str(out)],
                        cwd=ROOT, env=run_env(), capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
@@ -103,7 +103,7 @@ def test_ch7_scene_runs_walls_follow_targets_and_layer_fractures(tmp_path):
     p = spec["packing"]
     out, meta = run_tiny(spec, tmp_path)
     assert meta["status"] == "completed" and meta["steps"] == spec["run"]["steps"]
-    assert meta["dt"] == pytest.approx(specs.scene_dt(spec))
+    assert meta["dt"] == pytest.approx(scene_dt(spec))
     assert meta["particle_steps_per_s"] > 0
     ts = load_timeseries(out)
     # side walls: each at 0.5 rate W0 after the t0..t1 ramp (exact kinematics)

@@ -6,11 +6,12 @@ import copy
 import subprocess
 
 import pytest
-import specs
 import yaml
 from conftest import PY, ROOT
 
-CFG = yaml.safe_load((ROOT / "config.yaml").read_text())
+from workflow import specs
+
+CFG = specs.load_config()
 
 
 def bad(mutate):

@@ -1,6 +1,6 @@
-"""SPH-YADE coupling bridge (sph_plugin/coupling.py): Newton's third law, momentum exchange,
+"""SPH-YADE coupling bridge (coupling/bridge.py): Newton's third law, momentum exchange,
 piston pressure against the Tait EOS, Couette profile. Each case runs in its own process
-(``python -m sph_plugin.coupling_cases``) so YADE's global scene stays out of pytest."""
+(``python -m coupling.cases``) so YADE's global scene stays out of pytest."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ pytestmark = pytest.mark.yade
 
 
 def run_case(name: str, **kw) -> dict:
-    args = [PY, "-m", "sph_plugin.coupling_cases", name] + [f"{k}={v}" for k, v in kw.items()]
+    args = [PY, "-m", "coupling.cases", name] + [f"{k}={v}" for k, v in kw.items()]
     r = subprocess.run(args, cwd=ROOT, env=run_env(), capture_output=True, text=True,
                        timeout=300)
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
@@ -41,7 +41,7 @@ def test_momentum_exchange_equal_and_opposite(coupling, gravity, interval):
 
 @pytest.mark.parametrize("bad", [0, -1, 2.5, True, "2"])
 def test_coupling_interval_validated(bad):
-    from sph_plugin.coupling import check_interval
+    from coupling.bridge import check_interval
 
     with pytest.raises(ValueError, match="coupling interval must be an integer >= 1"):
         check_interval(bad)

@@ -163,13 +163,12 @@ def test_rolling_resistance_config_is_validated():
     import copy
     import sys
 
-    import yaml
     from conftest import ROOT
 
     sys.path.insert(0, str(ROOT / "workflow"))
-    import specs
+    from workflow import specs
 
-    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg = specs.load_config()
     specs.validate_config(cfg)
     assert specs.resolve(cfg, "bonded_rolling_biaxial", "seed1_s0", "quick")["material"][
         "rolling_resistance"] == "bonds_only"

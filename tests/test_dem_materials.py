@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from conftest import PY, ROOT, run_env
 
-from yade_scripts.viscous_kernel import matrix_forces, matrix_forces_reference
+from dem_kernels.viscous import matrix_forces, matrix_forces_reference
 
 
 def run_case(name: str) -> dict:
@@ -98,7 +98,7 @@ def test_rolling_resistance_bonds_only_drops_moments_after_break():
     the last step, so (n-1)/n of it) on an intact bond in both modes; after a shear break with
     the discs still pressed together, all_contacts keeps the moment of the whole rotation since
     the contact formed, bonds_only (ESyS RotFriction-like) none at all."""
-    from yade_scripts.materials import moment_law_everywhere
+    from yade_scripts.engines import moment_law_everywhere
 
     r = run_case("rolling_resistance")
     n = 100

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
-from yade_scripts.packing import generate, triangular_lattice
+from packing.generate import generate, triangular_lattice
 
 
 def _min_gap(pos, rad):

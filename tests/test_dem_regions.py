@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from yade_scripts.packing import generate
-from yade_scripts.regions import (
+from packing.generate import generate
+from packing.regions import (
     TAGS,
     boundary_rows,
     layer_stack,

@@ -12,11 +12,11 @@ commit): full 0.996 (top) / 0.980 (right) of the pure-shear traction; Morris 0.4
 import numpy as np
 import pytest
 
+from scenes.ch6_3 import lattice_sites
 from sph_plugin.cases import PoiseuilleCase
 from sph_plugin.config import Domain, SPHConfig
 from sph_plugin.integrator import evaluate_rates
 from sph_plugin.state import FLUID, VIRTUAL, ParticleState, make_particles
-from yade_scripts.scenes_coupled import lattice_sites
 
 GROUPS = ("bottom", "top", "left", "right")
 MU = 1000.0

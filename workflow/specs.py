@@ -1,184 +1,179 @@
-"""Config validation and scene-spec resolution (pure Python; used by the Snakefile and tests).
+"""The scene catalogue: loading (config.yaml and its includes), validation, grid expansion and
+spec resolution. Pure Python; used by the Snakefile, the rule scripts and the tests.
 
 resolved spec = base  <-  presets[preset]  <-  variants[variant]   (deep merge, right wins)
-plus ``scene``, ``variant``, ``preset``, ``family`` and the packing id.
+plus ``scene``, ``variant``, ``preset``, ``family`` and the packing id. A scene may ``extend``
+another scene of the catalogue: its ``base`` and ``presets`` are deep-merged onto the other's.
+
+Variants are written out (``variants``) or generated (``grids``): a grid is the product of its
+axes, each axis one spec key (or several keys moving together) with a list of values, and its
+``name`` template gives each point a readable, deterministic variant name, e.g.
+``{name: "r{rate}.s{seed}", axes: {seed: {key: seed, values: [1, 2, 3]},
+rate: {key: loading.strain_rate, values: [1.0e-4, 2.0e-4]}}}`` -> ``r1.0e-4.s1``,
+``r2.0e-4.s1``, ``r1.0e-4.s2``, ... (the last axis varies fastest). A grid may be limited to
+some presets (``presets``) and take other values per preset (``preset_values``).
+``preset_variants`` (names or fnmatch patterns) selects what a preset's chapter rules read.
 """
 
 from __future__ import annotations
 
 import copy
+import fnmatch
+import itertools
 import math
-import os
 from pathlib import Path
 
 import yaml
 from jsonschema import Draft202012Validator
 
+from scenes.registry import ConfigError, families, family
+
+__all__ = ["ConfigError", "load_config", "validate_config", "resolve", "scene_variants",
+           "preset_variants", "deep_merge", "packing_id", "format_value"]
+
+ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = Path(__file__).resolve().parent / "schemas" / "config.schema.yaml"
-
-# every key a resolved spec must have, checked after merging (the schema checks types/ranges)
-REQUIRED = {
-    "packing": ["width", "height", "r_min", "r_max"],
-    "material": ["young", "poisson", "density", "cohesion", "tan_phi", "bond_detection_factor"],
-    "loading": ["strain_rate", "t0", "t1"],
-    "run": [
-        "steps",
-        "dt_factor",
-        "newton_damping",
-        "record_every",
-        "events_every",
-        "snapshot_every",
-        "vtk_every",
-        "checkpoint_every",
-        "keep_checkpoints",
-        "progress_seconds",
-        "max_steps",
-        "max_wall_s",
-    ],
-    "guards": ["max_speed"],
-}
+PRESETS = ("smoke", "quick", "paper")
 
 
-# families whose scenes need other keys than the bonded-compression ones above
-_RUN_GUARDS = {"run": REQUIRED["run"], "guards": REQUIRED["guards"]}
-REQUIRED_BY_FAMILY = {
-    "bonded_biaxial": {**REQUIRED, "loading": REQUIRED["loading"] + ["confining_stress"]},
-    "viscous_pure_shear": {
-        "packing": REQUIRED["packing"],
-        "material": ["young", "density", "stiffness", "viscosity"],
-        "loading": ["strain_rate", "t0", "t1", "confining_stress"],
-        **_RUN_GUARDS,
-    },
-}
+# ---------------------------------------------------------------- loading
 
 
-# chapter 6.3 (issue 5): SPH block in DEM boundary layers; no packing (the SPH lattice is built
-# by the family), steps follow from the SPH time step (sph_pure_shear_plan)
-REQUIRED_BY_FAMILY["sph_pure_shear"] = {
-    "block": ["width", "nx", "ny", "layers", "h_over_dx"],
-    "fluid": ["viscosity", "bulk_over_stress", "viscosity_model", "dt_factor"],
-    "loading": ["differential_stress", "mean_stress", "rate_factor", "ramp_strain",
-                "final_strain", "filter_steps"],
-    "run": [k for k in REQUIRED["run"] if k not in ("dt_factor", "newton_damping")],
-    "guards": REQUIRED["guards"],
-}
-# chapter 7 (issue 6): brittle bonded layer in the quasi-viscous matrix (scenes_ch7.py)
-REQUIRED_BY_FAMILY["boudinage_pure_shear"] = {
-    **REQUIRED,
-    "geometry": ["dip", "thickness", "ends"],
-    "material": REQUIRED["material"] + ["stiffness", "viscosity"],
-    "loading": ["strain_rate", "t0", "t1", "confining_stress", "final_strain"],
-}
-# families whose step budget the runner checks itself (refusal with the estimated steps)
-RUNNER_CHECKS_STEPS = {"sph_pure_shear"}
+def load_config(path: Path | str = ROOT / "config.yaml") -> dict:
+    """config.yaml with its ``include`` files merged in (what the Snakefile sees)."""
+    path = Path(path)
+    cfg = yaml.safe_load(path.read_text())
+    return with_includes(cfg, path.parent)
 
 
-def required_keys(family: str) -> dict:
-    return REQUIRED_BY_FAMILY.get(family, REQUIRED)
+def with_includes(config: dict, root: Path | str = ROOT) -> dict:
+    """``config`` with the scenes of every file in ``config['include']`` (paths relative to
+    ``root``) added; a scene already in ``config`` (e.g. from ``--configfile``) wins. A scene
+    defined in two included files is an error."""
+    scenes = dict(config.get("scenes") or {})
+    seen: dict[str, str] = {}
+    for inc in config.get("include", []):
+        part = yaml.safe_load((Path(root) / inc).read_text()) or {}
+        extra = set(part) - {"scenes"}
+        if extra:
+            raise ConfigError(f"include {inc}: only 'scenes' allowed at its top level, got "
+                              f"{sorted(extra)}")
+        for name, sc in (part.get("scenes") or {}).items():
+            if name in seen:
+                raise ConfigError(f"scenes.{name} defined in both {seen[name]} and {inc}")
+            seen[name] = inc
+            scenes.setdefault(name, sc)
+    out = dict(config)
+    out["scenes"] = scenes
+    return out
 
 
-# largest YADE step of the ch. 6.3 boundary particles, in units of rho h^2 / mu: YADE integrates
-# their viscous coupling to the fluid explicitly with k dt (multi-rate). Measured on the quick
-# block (dt = 0.125 rho h^2/mu): k dt = 0.25 and 0.5 ran, 0.75 and 1.0 diverged within 100 steps.
-DT_DEM_MAX_VISCOUS = 0.5
+# ---------------------------------------------------------------- grids
 
 
-def sph_pure_shear_plan(spec: dict) -> dict:
-    """Physical parameters, time step and step count of a chapter-6.3 pure-shear run (SI).
-
-    Block: nx x ny fluid particles on a triangular lattice (spacing dx = width / nx, row
-    distance dy = dx sqrt(3)/2), height ny dy. Expected rates (incompressible plane strain,
-    sigma_diff = 4 mu |d eps_yy/dt| = 2 mu d(eps_xx - eps_yy)/dt): rate_yy = sigma_diff/(4 mu).
-    Density: ``fluid.density`` [kg/m^3] if given (1000 = the thesis, no scaling), else density
-    (mass) scaling to the block Reynolds number ``fluid.reynolds`` = rho rate_yy W H / mu.
-    Sound speed from the bulk modulus K = rho c0^2 = bulk_over_stress x the largest stress in
-    the block, max(sigma_diff, mean_stress + sigma_diff/2) (density varies by
-    ~1/bulk_over_stress). The absolute pressure counts, not only the differential stress: the
-    mean stress is carried as background pressure, and a particle whose kernel is not filled
-    (the corners, where two boundary groups meet) feels a net force ~ p/rho that its density
-    change p/K must balance. With K = 100 sigma_diff, mean stress 25 sigma_diff (quick case
-    mu1000_s40) gave p/K = 0.25 and the bottom-left corner particle lost 20 % of its density
-    (the guard stopped the run at eps = 0.098); with this K, 0.9 %.
-    dt = dt_factor x min(CFL 0.25 h/(c0 + u), viscous 0.125 h^2 rho/mu): the limits of
-    sph_plugin.timestep (Morris 1997), checked against it by the family. Steps: the ramp
-    costs half its length, then final_strain of eps_xx - eps_yy at 2 rate_yy.
-    Coupling interval k = ``fluid.coupling_interval`` (default 1; integer >= 1, ConfigError
-    otherwise): k fluid steps dt per YADE step k dt. ``steps`` counts YADE steps (= the
-    runner's run.steps, coupling intervals), ``fluid_steps`` = k x steps the fluid steps.
-    """
-    b, f, ld = spec["block"], spec["fluid"], spec["loading"]
-    width = float(b["width"])
-    dx = width / b["nx"]
-    dy = dx * math.sqrt(3.0) / 2.0
-    height = b["ny"] * dy
-    h = b["h_over_dx"] * dx
-    mu = float(f["viscosity"])
-    sd = float(ld["differential_stress"])
-    rate_yy = sd / (4.0 * mu)
-    if "density" in f:
-        rho = float(f["density"])
-        scaling = "none" if rho == 1000.0 else "fixed"
-    else:
-        rho = f["reynolds"] * mu / (rate_yy * width * height)
-        scaling = "reynolds"
-    bulk = f["bulk_over_stress"] * max(sd, float(ld["mean_stress"]) + 0.5 * sd)
-    c0 = math.sqrt(bulk / rho)
-    u = rate_yy * max(width, height)
-    lim = {"cfl": 0.25 * h / (c0 + u), "viscous": 0.125 * h * h * rho / mu}
-    crit = min(lim, key=lim.get)
-    dt = f["dt_factor"] * lim[crit]
-    t_end = (ld["final_strain"] + 0.5 * ld["ramp_strain"]) / (2.0 * rate_yy)
-    k = f.get("coupling_interval", 1)
-    if isinstance(k, bool) or not isinstance(k, int) or k < 1:
-        raise ConfigError(f"fluid.coupling_interval = {k!r}: must be an integer >= 1 (fluid "
-                          "sub-steps per YADE step)")
-    steps = int(math.ceil(t_end / (k * dt)))
-    return {
-        "dx": dx, "dy": dy, "width": width, "height": height, "h": h, "rho": rho,
-        "scaling": scaling, "reynolds": rho * rate_yy * width * height / mu, "c0": c0,
-        "bulk_modulus": bulk, "rate_yy": rate_yy, "flow_speed": u, "dt": dt,
-        "dt_criterion": crit, "dt_limits": lim, "t_end": t_end,
-        "interval": k, "dt_dem": k * dt, "dt_dem_max": DT_DEM_MAX_VISCOUS * h * h * rho / mu,
-        "steps": steps, "fluid_steps": k * steps,
-        "ramp_steps": int(math.ceil(ld["ramp_strain"] / (2.0 * rate_yy) / dt)),
-    }
+def format_value(v) -> str:
+    """A value as it appears in a variant name: integers (and integral floats) as integers,
+    small or large floats as ``1.0e-4`` (one mantissa decimal at least), others as written
+    (``0.015``)."""
+    if isinstance(v, bool):
+        return str(v).lower()
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        if v.is_integer() and abs(v) < 1e6:
+            return str(int(v))
+        if v != 0 and (abs(v) < 1e-3 or abs(v) >= 1e6):
+            e = math.floor(math.log10(abs(v)))
+            m = round(v / 10.0**e, 10)
+            return f"{m!r}e{e}" if "." in repr(m) else f"{m}.0e{e}"
+        return repr(v)
+    return str(v)
 
 
-def scene_dt(spec: dict) -> float:
-    """Time step of the matrix scenes: dt_factor x r_min sqrt(density / stiffness) (the
-    P-wave step of the smallest disc), known before the run so steps can follow from strain."""
-    m = spec["material"]
-    k = m.get("stiffness", m["young"])
-    return spec["run"]["dt_factor"] * spec["packing"]["r_min"] * math.sqrt(m["density"] / k)
+def _set_path(d: dict, dotted: str, value) -> None:
+    keys = dotted.split(".")
+    for k in keys[:-1]:
+        d = d.setdefault(k, {})
+    d[keys[-1]] = copy.deepcopy(value)
 
 
-def derive_steps(spec: dict) -> None:
-    """With ``loading.final_strain``: run.steps = (t0 + t1)/2 + final_strain / (rate dt), the
-    thesis's nt formula (the ramp costs half its length)."""
-    ld = spec["loading"]
-    if "block" in spec and "fluid" in spec:
-        spec["run"]["steps"] = sph_pure_shear_plan(spec)["steps"]
-        return
-    if "final_strain" in ld:
-        dt = scene_dt(spec)
-        spec["run"]["steps"] = int(math.ceil(0.5 * (ld["t0"] + ld["t1"])
-                                             + ld["final_strain"] / (ld["strain_rate"] * dt)))
+def expand_grid(grid: dict, preset: str, where: str) -> dict[str, dict]:
+    """name -> variant override of every point of ``grid`` at ``preset`` (empty if the grid
+    is limited to other presets)."""
+    if "presets" in grid and preset not in grid["presets"]:
+        return {}
+    axes = grid["axes"]
+    values = {a: ax["values"] for a, ax in axes.items()}
+    for a, vals in (grid.get("preset_values", {}).get(preset) or {}).items():
+        if a not in axes:
+            raise ConfigError(f"{where}.preset_values.{preset}.{a}: no such axis "
+                              f"(axes: {sorted(axes)})")
+        values[a] = vals
+    out = {}
+    for point in itertools.product(*(values[a] for a in axes)):
+        override, label = {}, {}
+        for a, v in zip(axes, point, strict=True):
+            keys = axes[a]["key"]
+            keys = [keys] if isinstance(keys, str) else list(keys)
+            vs = v if len(keys) > 1 else [v]
+            if len(vs) != len(keys):
+                raise ConfigError(f"{where}.axes.{a}: value {v!r} must give {len(keys)} "
+                                  f"values, one per key {keys}")
+            for k, x in zip(keys, vs, strict=True):
+                _set_path(override, k, x)
+            label[a] = format_value(vs[0])
+        try:
+            name = grid["name"].format(**label)
+        except KeyError as exc:
+            raise ConfigError(f"{where}.name = {grid['name']!r}: unknown axis {exc} "
+                              f"(axes: {sorted(axes)})") from None
+        if name in out:
+            raise ConfigError(f"{where}: two points are both named {name!r}; put every axis "
+                              "in the name template")
+        out[name] = override
+    return out
 
 
-class ConfigError(ValueError):
-    """Bad configuration: the message names the key and the allowed range."""
+def scene_variants(config: dict, scene: str, preset: str) -> dict[str, dict]:
+    """name -> override of every variant of ``scene`` that exists at ``preset``: the written
+    ``variants`` and the points of each grid, in that order."""
+    sc = config["scenes"][scene]
+    out = dict(sc.get("variants") or {})
+    for i, grid in enumerate(sc.get("grids") or []):
+        for name, override in expand_grid(grid, preset, f"scenes.{scene}.grids[{i}]").items():
+            if name in out:
+                raise ConfigError(f"scenes.{scene}.grids[{i}]: variant {name!r} exists twice")
+            out[name] = override
+    return out
+
+
+def preset_variants(config: dict, scene: str, preset: str) -> list[str]:
+    """The variants a preset's chapter rules read: those matching ``preset_variants[preset]``
+    (names or fnmatch patterns, in the listed order) if given, else all of the preset."""
+    names = list(scene_variants(config, scene, preset))
+    sel = (config["scenes"][scene].get("preset_variants") or {}).get(preset)
+    if sel is None:
+        return names
+    out = []
+    for pat in sel:
+        hits = [n for n in names if fnmatch.fnmatchcase(n, pat)] if any(
+            c in pat for c in "*?[") else ([pat] if pat in names else [])
+        if not hits:
+            raise ConfigError(f"scenes.{scene}.preset_variants.{preset}: {pat!r} matches no "
+                              f"variant of preset {preset}")
+        out.extend(h for h in hits if h not in out)
+    return out
+
+
+# ---------------------------------------------------------------- validation
 
 
 def _describe(schema: dict) -> str:
     parts = []
     if "enum" in schema:
         parts.append(f"one of {schema['enum']}")
-    for k, txt in (
-        ("minimum", ">= {}"),
-        ("exclusiveMinimum", "> {}"),
-        ("maximum", "<= {}"),
-        ("exclusiveMaximum", "< {}"),
-    ):
+    for k, txt in (("minimum", ">= {}"), ("exclusiveMinimum", "> {}"), ("maximum", "<= {}"),
+                   ("exclusiveMaximum", "< {}")):
         if k in schema:
             parts.append(txt.format(schema[k]))
     if "type" in schema:
@@ -187,50 +182,81 @@ def _describe(schema: dict) -> str:
 
 
 def load_schema() -> dict:
-    return yaml.safe_load(SCHEMA.read_text())
+    """The config schema, its family list filled from the registry (scenes.registry)."""
+    schema = yaml.safe_load(SCHEMA.read_text())
+    schema["$defs"]["scene"]["properties"]["family"]["enum"] = sorted(families())
+    return schema
 
 
-def validate_config(config: dict) -> None:
-    """Raise ConfigError listing every violation as ``key.path = value: allowed ...``."""
-    schema = load_schema()
-    v = Draft202012Validator(schema)
+def _schema_errors(config: dict, schema: dict) -> list[str]:
     msgs = []
-    for err in sorted(v.iter_errors(config), key=lambda e: list(e.absolute_path)):
+    for err in sorted(Draft202012Validator(schema).iter_errors(config),
+                      key=lambda e: list(e.absolute_path)):
         key = ".".join(str(p) for p in err.absolute_path) or "<top level>"
         sub = err.schema if isinstance(err.schema, dict) else {}
         if "$ref" in sub:
-            ref = sub["$ref"].split("/")[-1]
-            sub = schema["$defs"].get(ref, sub)
+            sub = schema["$defs"].get(sub["$ref"].split("/")[-1], sub)
         if err.validator == "additionalProperties":
             allowed = sorted(err.schema.get("properties", {}))
             msgs.append(f"{key}: {err.message}" + (f"; allowed keys: {allowed}" if allowed else ""))
         else:
             rng = _describe(sub)
-            msgs.append(
-                f"{key} = {err.instance!r}: {err.message}" + (f" (allowed: {rng})" if rng else "")
-            )
+            msgs.append(f"{key} = {err.instance!r}: {err.message}"
+                        + (f" (allowed: {rng})" if rng else ""))
+    return msgs
+
+
+def validate_config(config: dict) -> None:
+    """Raise ConfigError listing every violation as ``key.path = value: allowed ...``: the
+    catalogue as written, then every grid point as a variant (a bad grid value is named by
+    its scene, preset, variant and key), then every spec resolved at every preset."""
+    schema = load_schema()
+    msgs = _schema_errors(config, schema)
+    if not msgs:
+        for name, sc in config["scenes"].items():
+            if "extends" in sc and sc["extends"] not in config["scenes"]:
+                msgs.append(f"scenes.{name}.extends = {sc['extends']!r}: no such scene")
+            for preset in PRESETS:
+                grid_only = {"scenes": {name: {**sc, "variants": {
+                    v: o for v, o in scene_variants(config, name, preset).items()
+                    if v not in (sc.get("variants") or {})}}}}
+                if grid_only["scenes"][name]["variants"]:
+                    msgs += [f"(grid point, preset {preset}) {m}"
+                             for m in _schema_errors({**config, **grid_only}, schema)]
     if msgs:
-        raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
-    for name, sc in config["scenes"].items():
-        for preset, names in sc.get("preset_variants", {}).items():
-            unknown = [v for v in names if v not in sc["variants"]]
-            if unknown:
-                raise ConfigError(f"scenes.{name}.preset_variants.{preset}: unknown variants "
-                                  f"{unknown}")
-        for variant in config["scenes"][name]["variants"]:
-            for preset in ("smoke", "quick", "paper"):
+        raise ConfigError("invalid configuration:\n  " + "\n  ".join(dict.fromkeys(msgs)))
+    for name in config["scenes"]:
+        for preset in PRESETS:
+            preset_variants(config, name, preset)
+            for variant in scene_variants(config, name, preset):
                 resolve(config, name, variant, preset)
+
+
+# ---------------------------------------------------------------- resolution
 
 
 def deep_merge(a: dict, b: dict) -> dict:
     out = copy.deepcopy(a)
     for k, v in (b or {}).items():
-        out[k] = (
-            deep_merge(out[k], v)
-            if isinstance(v, dict) and isinstance(out.get(k), dict)
-            else copy.deepcopy(v)
-        )
+        out[k] = (deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict)
+                  else copy.deepcopy(v))
     return out
+
+
+def scene_definition(config: dict, scene: str, _chain=()) -> dict:
+    """``family``, ``base`` and ``presets`` of a scene, with those of the scene it extends
+    merged underneath."""
+    sc = config["scenes"][scene]
+    if scene in _chain:
+        raise ConfigError(f"scenes.{scene}.extends: cycle {' -> '.join(_chain + (scene,))}")
+    if "extends" not in sc:
+        return {"family": sc["family"], "base": sc["base"], "presets": sc.get("presets", {})}
+    parent = scene_definition(config, sc["extends"], _chain + (scene,))
+    return {"family": sc.get("family", parent["family"]),
+            "base": deep_merge(parent["base"], sc.get("base", {})),
+            "presets": {p: deep_merge(parent["presets"].get(p, {}),
+                                      sc.get("presets", {}).get(p, {}))
+                        for p in set(parent["presets"]) | set(sc.get("presets", {}))}}
 
 
 def packing_id(p: dict, seed: int) -> str:
@@ -241,193 +267,62 @@ def packing_id(p: dict, seed: int) -> str:
 def resolve(config: dict, scene: str, variant: str, preset: str | None = None) -> dict:
     """The full spec of one run; raises ConfigError on missing keys or inconsistent values."""
     preset = preset or config["preset"]
-    sc = config["scenes"][scene]
-    spec = deep_merge(sc["base"], sc.get("presets", {}).get(preset, {}))
-    spec = deep_merge(spec, sc["variants"][variant])
+    sd = scene_definition(config, scene)
+    variants = scene_variants(config, scene, preset)
     where = f"scenes.{scene} (variant {variant}, preset {preset})"
-    for block, keys in required_keys(sc["family"]).items():
+    if variant not in variants:
+        raise ConfigError(f"{where}: no such variant at preset {preset} "
+                          f"(variants: {sorted(variants)[:8]}...)")
+    fam = family(sd["family"])
+    spec = deep_merge(deep_merge(sd["base"], sd["presets"].get(preset, {})), variants[variant])
+    for block, keys in fam.required.items():
         for k in keys:
             if k not in spec.get(block, {}):
                 raise ConfigError(f"{where}: missing key {block}.{k}")
-    derive_steps(spec)
-    if sc["family"] == "boudinage_pure_shear":
-        check_ch7_matrix(spec, where)
-    if "packing" not in required_keys(sc["family"]):
-        return _finish(spec, scene, variant, preset, sc["family"], None, where)
-    p = spec["packing"]
-    if p["r_min"] > p["r_max"]:
-        raise ConfigError(
-            f"{where}: packing.r_min = {p['r_min']} must be <= packing.r_max = {p['r_max']}"
-        )
-    if 4 * p["r_max"] > min(p["width"], p["height"]):
-        raise ConfigError(
-            f"{where}: packing.width and height must be >= 4 r_max = {4 * p['r_max']}"
-        )
-    est = (
-        0.8
-        * p["width"]
-        * p["height"]
-        / (math.pi * (p["r_min"] ** 2 + p["r_min"] * p["r_max"] + p["r_max"] ** 2) / 3)
-    )
-    if est < 10:
-        raise ConfigError(
-            f"{where}: the packing would hold ~{est:.0f} particles (< 10); "
-            "enlarge packing.width/height"
-        )
-    if "n_particles" in p and est < p["n_particles"]:
-        raise ConfigError(
-            f"{where}: packing of {p['width']} x {p['height']} holds ~{est:.0f} particles "
-            f"< packing.n_particles = {p['n_particles']}"
-        )
-    ld = spec["loading"]
-    if ld["t1"] < ld["t0"]:
-        raise ConfigError(f"{where}: loading.t1 = {ld['t1']} must be >= loading.t0 = {ld['t0']}")
-    return _finish(spec, scene, variant, preset, sc["family"],
-                   packing_id(p, int(spec.get("seed", 1))), where)
-
-
-def check_ch7_matrix(spec: dict, where: str) -> None:
-    """Chapter 7 matrix types (yade_scripts/scenes_ch7.py): elastic and double need the
-    elastic matrix's bond cohesion; double needs a band thicker than the layer."""
-    m, g = spec["material"], spec["geometry"]
-    kind = m.get("matrix", "ductile")
-    if kind in ("elastic", "double") and "matrix_cohesion" not in m:
-        raise ConfigError(f"{where}: material.matrix = {kind} needs material.matrix_cohesion "
-                          "(>= 0, the elastic matrix's micro cohesion)")
-    if kind == "double" and not g.get("band_thickness", 0) > g["thickness"]:
-        raise ConfigError(f"{where}: material.matrix = double needs geometry.band_thickness "
-                          f"> geometry.thickness = {g['thickness']} (got "
-                          f"{g.get('band_thickness')})")
-
-
-def _finish(spec, scene, variant, preset, family, pid, where) -> dict:
-    if family not in RUNNER_CHECKS_STEPS and spec["run"]["steps"] > spec["run"]["max_steps"]:
-        raise ConfigError(
-            f"{where}: run.steps = {spec['run']['steps']} exceeds "
-            f"run.max_steps = {spec['run']['max_steps']}"
-        )
-    spec.update(
-        {
-            "scene": scene,
-            "variant": variant,
-            "preset": preset,
-            "family": family,
-            "seed": int(spec.get("seed", 1)),
-            "packing_id": pid,
-        }
-    )
+    if fam.derive:
+        fam.derive(spec)
+    if fam.check:
+        fam.check(spec, where)
+    pid = None
+    if fam.uses_packing:
+        _check_packing(spec, where)
+        pid = packing_id(spec["packing"], int(spec.get("seed", 1)))
+    if not fam.checks_own_steps and spec["run"]["steps"] > spec["run"]["max_steps"]:
+        raise ConfigError(f"{where}: run.steps = {spec['run']['steps']} exceeds "
+                          f"run.max_steps = {spec['run']['max_steps']}")
+    spec.update({"scene": scene, "variant": variant, "preset": preset, "family": fam.name,
+                 "seed": int(spec.get("seed", 1)), "packing_id": pid})
     return spec
 
 
-def preset_variants(config: dict, scene: str, preset: str) -> list[str]:
-    """The variants a preset runs: ``preset_variants[preset]`` of the scene if listed, else all
-    (in config order)."""
-    sc = config["scenes"][scene]
-    names = sc.get("preset_variants", {}).get(preset)
-    return list(sc["variants"]) if names is None else list(names)
+def _check_packing(spec: dict, where: str) -> None:
+    p = spec["packing"]
+    if p["r_min"] > p["r_max"]:
+        raise ConfigError(f"{where}: packing.r_min = {p['r_min']} must be <= packing.r_max = "
+                          f"{p['r_max']}")
+    if 4 * p["r_max"] > min(p["width"], p["height"]):
+        raise ConfigError(f"{where}: packing.width and height must be >= 4 r_max = "
+                          f"{4 * p['r_max']}")
+    est = 0.8 * p["width"] * p["height"] / (
+        math.pi * (p["r_min"] ** 2 + p["r_min"] * p["r_max"] + p["r_max"] ** 2) / 3)
+    if est < 10:
+        raise ConfigError(f"{where}: the packing would hold ~{est:.0f} particles (< 10); "
+                          "enlarge packing.width/height")
+    if "n_particles" in p and est < p["n_particles"]:
+        raise ConfigError(f"{where}: packing of {p['width']} x {p['height']} holds ~{est:.0f} "
+                          f"particles < packing.n_particles = {p['n_particles']}")
+    ld = spec["loading"]
+    if ld["t1"] < ld["t0"]:
+        raise ConfigError(f"{where}: loading.t1 = {ld['t1']} must be >= loading.t0 = {ld['t0']}")
 
 
-def setup_environment(root: Path) -> None:
-    """Environment every job inherits: the repository on PYTHONPATH (analysis/, sph_plugin/),
-    a project numba cache, and passive OpenMP waiting (busy-waiting threads made 2-thread runs
-    3-5x slower on 2-core machines)."""
-    env = os.environ
-    env["PYTHONPATH"] = os.pathsep.join(p for p in (str(root), env.get("PYTHONPATH", "")) if p)
-    env.setdefault("NUMBA_CACHE_DIR", str(Path(root) / ".numba_cache"))
-    env["OMP_WAIT_POLICY"] = "PASSIVE"
+def resolve_all(config: dict, preset: str) -> dict[tuple[str, str], dict]:
+    """(scene, variant) -> resolved spec of every variant of every scene at ``preset``."""
+    return {(s, v): resolve(config, s, v, preset)
+            for s in config["scenes"] for v in scene_variants(config, s, preset)}
 
 
-def variant_files(config: dict, scene: str, pattern: str) -> list[str]:
-    """``pattern`` formatted with scene and each variant of the scene, in config order."""
-    return [pattern.format(scene=scene, variant=v) for v in config["scenes"][scene]["variants"]]
-
-
-def figure_scenes(config: dict, family: str) -> dict[str, str]:
-    """figure name -> scene, for the scenes of ``family`` that name a figure."""
-    return {
-        sc["figure"]: s
-        for s, sc in config["scenes"].items()
-        if sc["family"] == family and "figure" in sc
-    }
-
-
-# where the runs of the chosen preset live: results/runs/<preset>/<scene>/<variant>/ (set by the
-# Snakefile). The preset is part of the path so that runs of another preset are neither
-# overwritten nor re-run when the preset changes.
-RUN_ROOT = "results/runs/quick"
-
-
-def run_root(preset: str) -> str:
-    """``results/runs/<preset>``, made the root of :func:`family_run_files` and
-    :func:`scene_run_files`."""
-    global RUN_ROOT
-    RUN_ROOT = f"results/runs/{preset}"
-    return RUN_ROOT
-
-
-def migrate_flat_runs(root: Path, presets=("smoke", "quick", "paper")) -> list[str]:
-    """Move run directories of the former layout, ``results/runs/<scene>/<variant>/``, to
-    ``results/runs/<preset>/<scene>/<variant>/`` (the preset read from their spec.json), so
-    that runs made before the preset was part of the path are kept, not re-run. A directory
-    whose target exists, or without a readable spec, is left where it is. Returns what moved."""
-    import json
-    import shutil
-
-    runs, moved = Path(root) / "results" / "runs", []
-    if not runs.is_dir():
-        return moved
-    for spec_path in sorted(runs.glob("*/*/spec.json")):
-        run = spec_path.parent
-        if run.parent.name in presets:  # already results/runs/<preset>/<scene>/...
-            continue
-        try:
-            preset = json.loads(spec_path.read_text())["preset"]
-        except (OSError, ValueError, KeyError):
-            continue
-        target = runs / preset / run.parent.name / run.name
-        if preset not in presets or target.exists():
-            continue
-        target.parent.mkdir(parents=True, exist_ok=True)
-        shutil.move(str(run), str(target))
-        moved.append(f"{run.relative_to(root)} -> {target.relative_to(root)}")
-    for scene_dir in runs.iterdir():  # the emptied scene directories
-        if scene_dir.name not in presets and scene_dir.is_dir() and not any(scene_dir.iterdir()):
-            scene_dir.rmdir()
-    return moved
-
-
-def venv_python() -> str:
-    """``<sys.prefix>/bin/python3.<minor>`` if it exists (the venv's own versioned name), else
-    ``sys.executable``: one spelling of the interpreter whatever name started this process."""
-    import sys
-
-    versioned = Path(sys.prefix) / "bin" / f"python{sys.version_info[0]}.{sys.version_info[1]}"
-    return str(versioned) if versioned.exists() else sys.executable
-
-
-def run_path(name: str) -> str:
-    """``results/runs/<preset>/{scene}/{variant}/<name>``, with the wildcards, for rules."""
-    return f"{RUN_ROOT}/{{scene}}/{{variant}}/{name}"
-
-
-def family_run_files(runs: dict, family: str, name: str) -> list[str]:
-    """``results/runs/<preset>/<scene>/<variant>/<name>`` of every resolved run of ``family``."""
-    return [f"{RUN_ROOT}/{s}/{v}/{name}" for (s, v), spec in runs.items()
-            if spec["family"] == family]
-
-
-def scene_run_files(scene: str, variants, name: str) -> list[str]:
-    """``results/runs/<preset>/<scene>/<variant>/<name>`` for the given variants."""
-    return [f"{RUN_ROOT}/{scene}/{v}/{name}" for v in variants]
-
-
-# chapter 7 figures (issue 6): structure-type variant shown by Figs 7-6..7-8, cohesion prefix of
-# the rotation variants of Figs 7-20/7-21
-CH7_EVOLUTION = {"06": "c0.1_f0.015", "07": "c0.1_f0.01", "08": "c0.15_f0.01"}
-CH7_ROTATION = {"20": "c0.01_", "21": "c0.015_"}
-CH7_STATES = {"09": "ch7_large", "12": "ch7_confining", "14": "ch7_double",
-              "18": "ch7_rotation", "19": "ch7_elastic"}
-# ch7_fidelity variant -> the quick run it is compared with (issue 6 item 5)
-CH7_FIDELITY = {"c0.1_f0.015": "ch7_structure/c0.1_f0.015",
-                "c0.15_f0.01": "ch7_structure/c0.15_f0.01",
-                "c0.01_f0.01": "ch7_rotation/c0.01_d10.s1"}
+def figure_scenes(config: dict, family_name: str) -> dict[str, str]:
+    """figure name -> scene, for the scenes of ``family_name`` that name a figure."""
+    return {sc["figure"]: s for s, sc in config["scenes"].items()
+            if scene_definition(config, s)["family"] == family_name and "figure" in sc}

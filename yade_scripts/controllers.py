@@ -109,7 +109,10 @@ def make_wall(O, center, half_extents, material, dynamic: bool, axis: int, mass:
     (zero inertia gave NaN, ../shared/docs/esys-to-yade.md)."""
     from yade import utils
 
+    from yade_scripts.engines import WALL_MASK
+
     b = utils.box(center=center, extents=half_extents, fixed=not dynamic, material=material)
+    b.groupMask = WALL_MASK
     if dynamic:
         b.state.mass = mass
         b.state.inertia = (mass, mass, mass)

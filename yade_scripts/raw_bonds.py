@@ -7,7 +7,7 @@ a cheap C++ trigger fired (``countReal``, plastic dissipation; at most ``events_
 late for shear breaks beyond a budget). Reading the same three fields from the objects' memory
 in a numba loop costs ~0.4-0.5 ms per step for 51k bonds (sorted by address), less than
 ``countReal()`` alone, and finds every break in the step it happened
-(``yade_scripts/bench_overhead.py``, ``docs/benchmarks/dem.md``).
+(``benchmarks/dem/overhead.py``, ``docs/benchmarks/dem.md``).
 
 What is read, per bond (YADE 2023.02a, Debian, x86-64; the layout is discovered and checked,
 never assumed):

@@ -234,7 +234,7 @@ class Recorder:
     # sliding phases the dissipation trigger fires at 45-70 % of steps (frictional contacts slide
     # too); above the share, the check is deferred to the next token or the backstop
     # 2 %: a shear check costs ~0.2 us per bond (10 ms for 51k bonds), so the budget is ~1.5 %
-    # of a 20k-disc step at 2 threads (bench_overhead; 5 % cost ~3.6 %)
+    # of a 20k-disc step at 2 threads (benchmarks/dem/overhead.py; 5 % cost ~3.6 %)
     SHEAR_SCAN_SHARE = 0.02
     SHEAR_BURST = 20.0
 

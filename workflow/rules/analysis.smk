@@ -3,9 +3,9 @@
 
 rule stress_strain:
     input:
-        spec=specs.run_path("spec.json"),
-        meta=specs.run_path("meta.json"),
-        ts=specs.run_path("timeseries.csv"),
+        spec=PATHS.run_path("spec.json"),
+        meta=PATHS.run_path("meta.json"),
+        ts=PATHS.run_path("timeseries.csv"),
     output:
         table="results/tables/{scene}/{variant}_stress_strain.csv",
         summary="results/tables/{scene}/{variant}_summary.csv",

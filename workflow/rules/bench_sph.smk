@@ -2,7 +2,6 @@
 # extremes, scaling with N, and the neighbour-strategy measurement. Not part of `all`:
 #   snakemake --cores 2 sph_benchmarks
 # The machine should be otherwise idle for meaningful timings (the rules take both cores).
-SPH_BENCH = Path(workflow.basedir) / "benchmarks/sph"
 PYSPH_VENV = Path(workflow.basedir) / ".venv-pysph"
 
 
@@ -43,14 +42,14 @@ rule sph_poiseuille_bench:
         csv="results/benchmarks/sph_poiseuille.csv",
         png="results/benchmarks/sph_poiseuille.png",
     params:
-        script=SPH_BENCH / "poiseuille_bench.py",
+        module="benchmarks.sph.poiseuille_bench",
         py=PY,
         pysph=PYSPH_VENV / "bin/python",
     log:
         "results/benchmarks/sph_poiseuille.log",
     threads: 2
     shell:
-        "{params.py} {params.script} --out {output.csv} --png {output.png}"
+        "{params.py} -m {params.module} --out {output.csv} --png {output.png}"
         " --pysph-python {params.pysph} > {log} 2>&1"
 
 
@@ -58,13 +57,13 @@ rule sph_extremes_bench:
     output:
         "results/benchmarks/sph_extremes.csv",
     params:
-        script=SPH_BENCH / "extremes_bench.py",
+        module="benchmarks.sph.extremes_bench",
         py=PY,
     log:
         "results/benchmarks/sph_extremes.log",
     threads: 2
     shell:
-        "{params.py} {params.script} --out {output} > {log} 2>&1"
+        "{params.py} -m {params.module} --out {output} > {log} 2>&1"
 
 
 rule sph_scaling_bench:
@@ -72,26 +71,26 @@ rule sph_scaling_bench:
         csv="results/benchmarks/sph_scaling.csv",
         summary="results/benchmarks/sph_scaling_summary.json",
     params:
-        script=SPH_BENCH / "scaling_bench.py",
+        module="benchmarks.sph.scaling_bench",
         py=PY,
     log:
         "results/benchmarks/sph_scaling.log",
     threads: 2
     shell:
-        "{params.py} {params.script} --out {output.csv} > {log} 2>&1"
+        "{params.py} -m {params.module} --out {output.csv} > {log} 2>&1"
 
 
 rule sph_neighbour_strategy:
     output:
         "results/benchmarks/sph_neighbour_strategy.csv",
     params:
-        script=SPH_BENCH / "neighbour_strategy.py",
+        module="benchmarks.sph.neighbour_strategy",
         py=PY,
     log:
         "results/benchmarks/sph_neighbour_strategy.log",
     threads: 2
     shell:
-        "{params.py} {params.script} --out {output} > {log} 2>&1"
+        "{params.py} -m {params.module} --out {output} > {log} 2>&1"
 
 
 rule sph_benchmarks:

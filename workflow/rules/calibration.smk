@@ -14,9 +14,9 @@ CAL_V = specs.preset_variants(config, "viscous_calibration", PRESET)
 
 rule calibration_viscous:
     input:
-        specs=specs.scene_run_files("viscous_calibration", CAL_V, "spec.json"),
-        metas=specs.scene_run_files("viscous_calibration", CAL_V, "meta.json"),
-        series=specs.scene_run_files("viscous_calibration", CAL_V, "timeseries.csv"),
+        specs=PATHS.scene_run_files("viscous_calibration", CAL_V, "spec.json"),
+        metas=PATHS.scene_run_files("viscous_calibration", CAL_V, "meta.json"),
+        series=PATHS.scene_run_files("viscous_calibration", CAL_V, "timeseries.csv"),
     output:
         runs="results/calibration/viscous_runs.csv",
         rows="results/calibration/parts/viscous.csv",
@@ -41,18 +41,18 @@ RHO_Q = specs.preset_variants(config, "viscous_density_quarter", PRESET)
 
 rule calibration_viscous_dashpot:
     input:
-        ref_specs=specs.scene_run_files("viscous_calibration", CAL_V, "spec.json"),
-        ref_metas=specs.scene_run_files("viscous_calibration", CAL_V, "meta.json"),
-        ref_series=specs.scene_run_files("viscous_calibration", CAL_V, "timeseries.csv"),
-        exp_specs=specs.scene_run_files("viscous_dashpot_half", DASH_HALF, "spec.json"),
-        exp_metas=specs.scene_run_files("viscous_dashpot_half", DASH_HALF, "meta.json"),
-        exp_series=specs.scene_run_files("viscous_dashpot_half", DASH_HALF, "timeseries.csv"),
-        x4_specs=specs.scene_run_files("viscous_alpha_x4", ALPHA_X4, "spec.json"),
-        x4_metas=specs.scene_run_files("viscous_alpha_x4", ALPHA_X4, "meta.json"),
-        x4_series=specs.scene_run_files("viscous_alpha_x4", ALPHA_X4, "timeseries.csv"),
-        rho_specs=specs.scene_run_files("viscous_density_quarter", RHO_Q, "spec.json"),
-        rho_metas=specs.scene_run_files("viscous_density_quarter", RHO_Q, "meta.json"),
-        rho_series=specs.scene_run_files("viscous_density_quarter", RHO_Q, "timeseries.csv"),
+        ref_specs=PATHS.scene_run_files("viscous_calibration", CAL_V, "spec.json"),
+        ref_metas=PATHS.scene_run_files("viscous_calibration", CAL_V, "meta.json"),
+        ref_series=PATHS.scene_run_files("viscous_calibration", CAL_V, "timeseries.csv"),
+        exp_specs=PATHS.scene_run_files("viscous_dashpot_half", DASH_HALF, "spec.json"),
+        exp_metas=PATHS.scene_run_files("viscous_dashpot_half", DASH_HALF, "meta.json"),
+        exp_series=PATHS.scene_run_files("viscous_dashpot_half", DASH_HALF, "timeseries.csv"),
+        x4_specs=PATHS.scene_run_files("viscous_alpha_x4", ALPHA_X4, "spec.json"),
+        x4_metas=PATHS.scene_run_files("viscous_alpha_x4", ALPHA_X4, "meta.json"),
+        x4_series=PATHS.scene_run_files("viscous_alpha_x4", ALPHA_X4, "timeseries.csv"),
+        rho_specs=PATHS.scene_run_files("viscous_density_quarter", RHO_Q, "spec.json"),
+        rho_metas=PATHS.scene_run_files("viscous_density_quarter", RHO_Q, "meta.json"),
+        rho_series=PATHS.scene_run_files("viscous_density_quarter", RHO_Q, "timeseries.csv"),
     output:
         "results/calibration/viscous_dashpot_experiment.csv",
     log:
@@ -72,12 +72,12 @@ CAL_B = specs.preset_variants(config, "bonded_calibration_biaxial", PRESET)
 
 rule calibration_bonded:
     input:
-        t_specs=specs.scene_run_files("bonded_calibration_tension", CAL_T, "spec.json"),
-        t_metas=specs.scene_run_files("bonded_calibration_tension", CAL_T, "meta.json"),
-        t_series=specs.scene_run_files("bonded_calibration_tension", CAL_T, "timeseries.csv"),
-        b_specs=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "spec.json"),
-        b_metas=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "meta.json"),
-        b_series=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "timeseries.csv"),
+        t_specs=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "spec.json"),
+        t_metas=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "meta.json"),
+        t_series=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "timeseries.csv"),
+        b_specs=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "spec.json"),
+        b_metas=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "meta.json"),
+        b_series=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "timeseries.csv"),
     output:
         runs="results/calibration/bonded_runs.csv",
         rows="results/calibration/parts/bonded.csv",
@@ -101,18 +101,18 @@ RR_B = specs.preset_variants(config, "bonded_rolling_biaxial", PRESET)
 
 rule calibration_bonded_rolling:
     input:
-        ref_t_specs=specs.scene_run_files("bonded_calibration_tension", CAL_T, "spec.json"),
-        ref_t_metas=specs.scene_run_files("bonded_calibration_tension", CAL_T, "meta.json"),
-        ref_t_series=specs.scene_run_files("bonded_calibration_tension", CAL_T, "timeseries.csv"),
-        ref_b_specs=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "spec.json"),
-        ref_b_metas=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "meta.json"),
-        ref_b_series=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "timeseries.csv"),
-        exp_t_specs=specs.scene_run_files("bonded_rolling_tension", RR_T, "spec.json"),
-        exp_t_metas=specs.scene_run_files("bonded_rolling_tension", RR_T, "meta.json"),
-        exp_t_series=specs.scene_run_files("bonded_rolling_tension", RR_T, "timeseries.csv"),
-        exp_b_specs=specs.scene_run_files("bonded_rolling_biaxial", RR_B, "spec.json"),
-        exp_b_metas=specs.scene_run_files("bonded_rolling_biaxial", RR_B, "meta.json"),
-        exp_b_series=specs.scene_run_files("bonded_rolling_biaxial", RR_B, "timeseries.csv"),
+        ref_t_specs=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "spec.json"),
+        ref_t_metas=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "meta.json"),
+        ref_t_series=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "timeseries.csv"),
+        ref_b_specs=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "spec.json"),
+        ref_b_metas=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "meta.json"),
+        ref_b_series=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "timeseries.csv"),
+        exp_t_specs=PATHS.scene_run_files("bonded_rolling_tension", RR_T, "spec.json"),
+        exp_t_metas=PATHS.scene_run_files("bonded_rolling_tension", RR_T, "meta.json"),
+        exp_t_series=PATHS.scene_run_files("bonded_rolling_tension", RR_T, "timeseries.csv"),
+        exp_b_specs=PATHS.scene_run_files("bonded_rolling_biaxial", RR_B, "spec.json"),
+        exp_b_metas=PATHS.scene_run_files("bonded_rolling_biaxial", RR_B, "meta.json"),
+        exp_b_series=PATHS.scene_run_files("bonded_rolling_biaxial", RR_B, "timeseries.csv"),
     output:
         table="results/calibration/bonded_rolling_experiment.csv",
         runs="results/calibration/bonded_rolling_runs.csv",
@@ -134,18 +134,18 @@ ETA_B = specs.preset_variants(config, "bonded_etaroll_biaxial", PRESET)
 
 rule calibration_bonded_etaroll:
     input:
-        ref_t_specs=specs.scene_run_files("bonded_calibration_tension", CAL_T, "spec.json"),
-        ref_t_metas=specs.scene_run_files("bonded_calibration_tension", CAL_T, "meta.json"),
-        ref_t_series=specs.scene_run_files("bonded_calibration_tension", CAL_T, "timeseries.csv"),
-        ref_b_specs=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "spec.json"),
-        ref_b_metas=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "meta.json"),
-        ref_b_series=specs.scene_run_files("bonded_calibration_biaxial", CAL_B, "timeseries.csv"),
-        exp_t_specs=specs.scene_run_files("bonded_etaroll_tension", ETA_T, "spec.json"),
-        exp_t_metas=specs.scene_run_files("bonded_etaroll_tension", ETA_T, "meta.json"),
-        exp_t_series=specs.scene_run_files("bonded_etaroll_tension", ETA_T, "timeseries.csv"),
-        exp_b_specs=specs.scene_run_files("bonded_etaroll_biaxial", ETA_B, "spec.json"),
-        exp_b_metas=specs.scene_run_files("bonded_etaroll_biaxial", ETA_B, "meta.json"),
-        exp_b_series=specs.scene_run_files("bonded_etaroll_biaxial", ETA_B, "timeseries.csv"),
+        ref_t_specs=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "spec.json"),
+        ref_t_metas=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "meta.json"),
+        ref_t_series=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "timeseries.csv"),
+        ref_b_specs=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "spec.json"),
+        ref_b_metas=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "meta.json"),
+        ref_b_series=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "timeseries.csv"),
+        exp_t_specs=PATHS.scene_run_files("bonded_etaroll_tension", ETA_T, "spec.json"),
+        exp_t_metas=PATHS.scene_run_files("bonded_etaroll_tension", ETA_T, "meta.json"),
+        exp_t_series=PATHS.scene_run_files("bonded_etaroll_tension", ETA_T, "timeseries.csv"),
+        exp_b_specs=PATHS.scene_run_files("bonded_etaroll_biaxial", ETA_B, "spec.json"),
+        exp_b_metas=PATHS.scene_run_files("bonded_etaroll_biaxial", ETA_B, "meta.json"),
+        exp_b_series=PATHS.scene_run_files("bonded_etaroll_biaxial", ETA_B, "timeseries.csv"),
     output:
         table="results/calibration/bonded_etaroll_experiment.csv",
         runs="results/calibration/bonded_etaroll_runs.csv",
@@ -176,7 +176,7 @@ rule dem_overhead:
     output:
         "results/benchmarks/dem_overhead.csv",
     params:
-        script=ROOT / "yade_scripts/bench_overhead.py",
+        module="benchmarks.dem.overhead",
         steps=200,
         rounds=6,
         py=PY,
@@ -187,7 +187,7 @@ rule dem_overhead:
         mem_mb=4000,
         runtime=60,
     shell:
-        "rm -f {output}; for t in 1 2; do OMP_NUM_THREADS=$t {params.py} {params.script} --threads $t"
+        "rm -f {output}; for t in 1 2; do OMP_NUM_THREADS=$t {params.py} -m {params.module} --threads $t"
         " --steps {params.steps} --rounds {params.rounds} --out {output} >> {log} 2>&1; done"
 
 
@@ -197,7 +197,7 @@ rule dem_extremes:
     output:
         "results/benchmarks/dem_extremes.csv",
     params:
-        script=ROOT / "yade_scripts/bench_extremes.py",
+        module="benchmarks.dem.extremes",
         workdir="results/benchmarks/dem_extremes_work",
         steps=12000,
         py=PY,
@@ -208,5 +208,5 @@ rule dem_extremes:
         mem_mb=2000,
         runtime=30,
     shell:
-        "{params.py} {params.script} --out {output} --workdir {params.workdir}"
+        "{params.py} -m {params.module} --out {output} --workdir {params.workdir}"
         " --steps {params.steps} > {log} 2>&1"

@@ -1,6 +1,5 @@
 # Issue 5 (thesis 6.3, Figs 6-6, 6-7): pure-shear viscosity verification of the coupled SPH-DEM
 # model, the coupling speed/accuracy benchmark and the stability extremes.
-# Include from the Snakefile after simulate.smk:  include: "workflow/rules/ch6_pure_shear.smk"
 # The runs are the `simulate` rule's (scene ch6_pure_shear, variants of the preset).
 
 CH6 = "ch6_pure_shear"
@@ -15,8 +14,8 @@ localrules:
 
 rule ch6_viscosity_table:
     input:
-        metas=specs.scene_run_files(CH6, CH6_VARIANTS, "meta.json"),
-        series=specs.scene_run_files(CH6, CH6_VARIANTS, "timeseries.csv"),
+        metas=PATHS.scene_run_files(CH6, CH6_VARIANTS, "meta.json"),
+        series=PATHS.scene_run_files(CH6, CH6_VARIANTS, "timeseries.csv"),
     output:
         runs="results/tables/pure_shear_6_3_runs.csv",
         table="results/tables/viscosity_6_3.csv",
@@ -29,7 +28,7 @@ rule ch6_viscosity_table:
 rule fig_6_6:
     input:
         runs="results/tables/pure_shear_6_3_runs.csv",
-        series=specs.scene_run_files(CH6, CH6_VARIANTS, "timeseries.csv"),
+        series=PATHS.scene_run_files(CH6, CH6_VARIANTS, "timeseries.csv"),
     output:
         "results/figures/fig_6_6.png",
     params:

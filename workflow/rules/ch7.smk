@@ -1,6 +1,4 @@
 # Issue 6 (thesis ch. 7): oblique boudinage under pure shear, ductile matrix (DEM only).
-# Include from the Snakefile after simulate.smk and calibration.smk:
-#   include: "workflow/rules/ch7.smk"
 # Runs are the `simulate` rule's (scenes ch7_*, variants of the preset); per-run analysis tables
 # in results/tables/ch7/<scene>/<variant>/, chapter tables, claims and figures fig_7_NN.png.
 
@@ -10,6 +8,16 @@ CH7_VARIANTS = {s: specs.preset_variants(config, s, PRESET)
                 for s in CH7_SCENES + ["ch7_fidelity"]}
 CH7_RUNS = [(s, v) for s in CH7_SCENES for v in CH7_VARIANTS[s]]
 CH7_S1 = {s: [v for v in CH7_VARIANTS[s] if not v.endswith((".s2", ".s3"))] for s in CH7_SCENES}
+# figures: structure-type variant shown by Figs 7-6..7-8, cohesion prefix of the rotation
+# variants of Figs 7-20/7-21, scenes of the final-state figures
+CH7_EVOLUTION = {"06": "c0.1_f0.015", "07": "c0.1_f0.01", "08": "c0.15_f0.01"}
+CH7_ROTATION = {"20": "c0.01_", "21": "c0.015_"}
+CH7_STATES = {"09": "ch7_large", "12": "ch7_confining", "14": "ch7_double",
+              "18": "ch7_rotation", "19": "ch7_elastic"}
+# ch7_fidelity variant -> the quick run it is compared with (issue 6 item 5)
+CH7_FIDELITY = {"c0.1_f0.015": "ch7_structure/c0.1_f0.015",
+                "c0.15_f0.01": "ch7_structure/c0.15_f0.01",
+                "c0.01_f0.01": "ch7_rotation/c0.01_d10.s1"}
 
 
 localrules:
@@ -46,7 +54,7 @@ rule ch7_fidelity_table:
     input:
         fine=[f"results/tables/ch7/ch7_fidelity/{v}/summary.json"
               for v in CH7_VARIANTS["ch7_fidelity"]],
-        quick=[f"results/tables/ch7/{specs.CH7_FIDELITY[v]}/summary.json"
+        quick=[f"results/tables/ch7/{CH7_FIDELITY[v]}/summary.json"
                for v in CH7_VARIANTS["ch7_fidelity"]],
     output:
         "results/tables/ch7_fidelity.csv",
@@ -58,9 +66,9 @@ rule ch7_fidelity_table:
 
 rule ch7_run_analysis:
     input:
-        meta=specs.run_path("meta.json"),
-        events=specs.run_path("events.csv"),
-        series=specs.run_path("timeseries.csv"),
+        meta=PATHS.run_path("meta.json"),
+        events=PATHS.run_path("events.csv"),
+        series=PATHS.run_path("timeseries.csv"),
     output:
         summary="results/tables/ch7/{scene}/{variant}/summary.json",
         traces="results/tables/ch7/{scene}/{variant}/traces.csv",
@@ -95,7 +103,7 @@ rule ch7_tables:
 rule fig_7_05:
     # structure types side by side (final states)
     input:
-        metas=specs.scene_run_files("ch7_structure", CH7_VARIANTS["ch7_structure"], "meta.json"),
+        metas=PATHS.scene_run_files("ch7_structure", CH7_VARIANTS["ch7_structure"], "meta.json"),
     output:
         "results/figures/fig_7_05.png",
     params:
@@ -110,14 +118,14 @@ rule fig_7_05:
 rule fig_7_06_08:
     # evolution of one structure type: 7-6 pinch-and-swell, 7-7 drawn, 7-8 torn
     input:
-        metas=lambda wc: [f"{RUN_ROOT}/ch7_structure/{specs.CH7_EVOLUTION[wc.n]}/meta.json"],
+        metas=lambda wc: [f"{RUN_ROOT}/ch7_structure/{CH7_EVOLUTION[wc.n]}/meta.json"],
     output:
         "results/figures/fig_7_{n}.png",
     wildcard_constraints:
         n="0[678]",
     params:
         mode="evolution",
-        title=lambda wc: f"Fig 7-{int(wc.n)}: evolution of {specs.CH7_EVOLUTION[wc.n]}",
+        title=lambda wc: f"Fig 7-{int(wc.n)}: evolution of {CH7_EVOLUTION[wc.n]}",
     log:
         "results/figures/fig_7_{n}.log",
     script:
@@ -179,16 +187,16 @@ rule fig_7_20_21:
     input:
         rotation=lambda wc: [f"results/tables/ch7/ch7_rotation/{v}/rotation.csv"
                              for v in CH7_VARIANTS["ch7_rotation"]
-                             if v.startswith(specs.CH7_ROTATION[wc.n]) and v.endswith(".s1")],
+                             if v.startswith(CH7_ROTATION[wc.n]) and v.endswith(".s1")],
         metas=lambda wc: [f"{RUN_ROOT}/ch7_rotation/{v}/meta.json"
                           for v in CH7_VARIANTS["ch7_rotation"]
-                          if v.startswith(specs.CH7_ROTATION[wc.n]) and v.endswith(".s1")],
+                          if v.startswith(CH7_ROTATION[wc.n]) and v.endswith(".s1")],
     output:
         "results/figures/fig_7_{n}.png",
     wildcard_constraints:
         n="2[01]",
     params:
-        title=lambda wc: f"Fig 7-{wc.n}: block rotation, {specs.CH7_ROTATION[wc.n]}",
+        title=lambda wc: f"Fig 7-{wc.n}: block rotation, {CH7_ROTATION[wc.n]}",
     log:
         "results/figures/fig_7_{n}.log",
     script:
@@ -197,7 +205,7 @@ rule fig_7_20_21:
 
 rule fig_7_22:
     input:
-        metas=specs.scene_run_files("ch7_ends", CH7_VARIANTS["ch7_ends"], "meta.json"),
+        metas=PATHS.scene_run_files("ch7_ends", CH7_VARIANTS["ch7_ends"], "meta.json"),
     output:
         "results/figures/fig_7_22.png",
     params:
@@ -231,15 +239,15 @@ rule fig_7_states:
     # matrix by cohesion (0.01, 0.015) and dip (5, 10, 15), 7-19 elastic matrix (c = 0.05,
     # 0.15; final state, not the first-fracture snapshot); seed 1
     input:
-        metas=lambda wc: specs.scene_run_files(specs.CH7_STATES[wc.n],
-                                               CH7_S1[specs.CH7_STATES[wc.n]], "meta.json"),
+        metas=lambda wc: PATHS.scene_run_files(CH7_STATES[wc.n],
+                                               CH7_S1[CH7_STATES[wc.n]], "meta.json"),
     output:
         "results/figures/fig_7_{n}.png",
     wildcard_constraints:
         n="09|12|14|18|19",
     params:
         mode="final",
-        title=lambda wc: f"Fig 7-{int(wc.n)}: final states, {specs.CH7_STATES[wc.n]} (seed 1)",
+        title=lambda wc: f"Fig 7-{int(wc.n)}: final states, {CH7_STATES[wc.n]} (seed 1)",
     log:
         "results/figures/fig_7_{n}.log",
     script:
@@ -248,7 +256,7 @@ rule fig_7_states:
 
 rule fig_7_15:
     input:
-        metas=specs.scene_run_files("ch7_double", CH7_VARIANTS["ch7_double"][:1], "meta.json"),
+        metas=PATHS.scene_run_files("ch7_double", CH7_VARIANTS["ch7_double"][:1], "meta.json"),
     output:
         "results/figures/fig_7_15.png",
     params:

@@ -9,10 +9,10 @@ localrules:
 
 rule figure_stress_strain:
     input:
-        tables=lambda wc: specs.variant_files(
+        tables=lambda wc: PATHS.variant_files(
             config, STRESS_STRAIN_FIGURES[wc.name],
             "results/tables/{scene}/{variant}_stress_strain.csv"),
-        summaries=lambda wc: specs.variant_files(
+        summaries=lambda wc: PATHS.variant_files(
             config, STRESS_STRAIN_FIGURES[wc.name], "results/tables/{scene}/{variant}_summary.csv"),
     output:
         "results/figures/{name}.png",

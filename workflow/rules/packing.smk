@@ -8,7 +8,6 @@ rule packing:
     params:
         p=lambda wc: PACKINGS[wc.pid]["packing"],
         seed=lambda wc: PACKINGS[wc.pid]["seed"],
-        script=ROOT / "yade_scripts/make_packing.py",
         py=PY,
     log:
         "results/packings/{pid}.log",
@@ -17,6 +16,6 @@ rule packing:
         mem_mb=4000,
         runtime=30,
     shell:
-        "{params.py} {params.script} --width {params.p[width]} --height {params.p[height]}"
+        "{params.py} -m packing.make_packing --width {params.p[width]} --height {params.p[height]}"
         " --r-min {params.p[r_min]} --r-max {params.p[r_max]} --seed {params.seed}"
         " --out {output.npz} > {log} 2>&1"

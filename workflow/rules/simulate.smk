@@ -8,38 +8,37 @@ localrules:
 
 rule spec:
     output:
-        specs.run_path("spec.json"),
+        PATHS.run_path("spec.json"),
     params:
         spec=lambda wc: RUNS[(wc.scene, wc.variant)],
     log:
-        specs.run_path("spec.log"),
+        PATHS.run_path("spec.log"),
     script:
         "../scripts/write_spec.py"
 
 
 rule simulate:
     input:
-        spec=specs.run_path("spec.json"),
+        spec=PATHS.run_path("spec.json"),
         packing=lambda wc: (
             [f"results/packings/{RUNS[(wc.scene, wc.variant)]['packing_id']}.npz"]
             if RUNS[(wc.scene, wc.variant)]["packing_id"]
             else []
         ),
     output:
-        meta=specs.run_path("meta.json"),
-        timeseries=specs.run_path("timeseries.csv"),
-        events=specs.run_path("events.csv"),
+        meta=PATHS.run_path("meta.json"),
+        timeseries=PATHS.run_path("timeseries.csv"),
+        events=PATHS.run_path("events.csv"),
     params:
         out=lambda wc, output: str(Path(output.meta).parent),
-        script=ROOT / "yade_scripts/run_scene.py",
         py=PY,
         packing=lambda wc, input: f"--packing {input.packing}" if input.packing else "",
     log:
-        specs.run_path("run.log"),
+        PATHS.run_path("run.log"),
     threads: config.get("threads_per_run", 1)
     resources:
         mem_mb=8000,
         runtime=1440,
     shell:
-        "OMP_NUM_THREADS={threads} {params.py} {params.script} --spec {input.spec}"
+        "OMP_NUM_THREADS={threads} {params.py} -m scenes.run_scene --spec {input.spec}"
         " {params.packing} --out {params.out} --threads {threads} >> {log} 2>&1"

@@ -7,6 +7,10 @@ type: object
 additionalProperties: false
 required: [preset, scenes]
 properties:
+  include:
+    description: files holding more scenes (config/<chapter>.yaml), relative to config.yaml
+    type: array
+    items: {type: string}
   preset:
     description: fidelity of every scene
     enum: [smoke, quick, paper]
@@ -27,12 +31,17 @@ $defs:
   scene:
     type: object
     additionalProperties: false
-    required: [family, base, variants]
+    anyOf:
+      - required: [family, base]
+      - required: [extends]
     properties:
       family:
-        description: how the scene is built (yade_scripts/scenes.py FAMILIES)
-        enum: [bonded_compression, viscous_pure_shear, bonded_biaxial, bonded_tension,
-               sph_pure_shear, boudinage_pure_shear]
+        description: how the scene is built (a scenes.registry.Family; the list is filled from
+          the registry at validation)
+        type: string
+      extends:
+        description: another scene whose base and presets this scene's are merged onto
+        type: string
       figure: {type: string, pattern: "^[A-Za-z0-9_]+$"}
       base: {$ref: "#/$defs/sceneParams"}
       presets:
@@ -43,7 +52,8 @@ $defs:
           quick: {$ref: "#/$defs/sceneParams"}
           paper: {$ref: "#/$defs/sceneParams"}
       preset_variants:
-        description: variants a preset runs (default all); e.g. smoke a subset of the grid
+        description: variants a preset's chapter rules read (names or fnmatch patterns;
+          default all of the preset)
         type: object
         additionalProperties: false
         properties:
@@ -53,8 +63,49 @@ $defs:
       variants:
         type: object
         minProperties: 1
-        propertyNames: {pattern: "^[A-Za-z0-9_.+-]+$"}
+        propertyNames: {$ref: "#/$defs/variantName"}
         additionalProperties: {$ref: "#/$defs/sceneParams"}
+      grids:
+        description: variants generated as the product of axes (workflow/specs.py)
+        type: array
+        items: {$ref: "#/$defs/grid"}
+  variantName: {type: string, pattern: "^[A-Za-z0-9_.+-]+$"}
+  grid:
+    type: object
+    additionalProperties: false
+    required: [name, axes]
+    properties:
+      name:
+        description: variant-name template with one {axis} per axis, e.g. "r{rate}.s{seed}"
+        type: string
+      presets:
+        description: the presets the grid exists at (default all)
+        type: array
+        items: {enum: [smoke, quick, paper]}
+      axes:
+        type: object
+        minProperties: 1
+        additionalProperties: {$ref: "#/$defs/axis"}
+      preset_values:
+        description: axis values per preset (replace the axis's values there)
+        type: object
+        additionalProperties: false
+        properties:
+          smoke: {type: object, additionalProperties: {type: array}}
+          quick: {type: object, additionalProperties: {type: array}}
+          paper: {type: object, additionalProperties: {type: array}}
+  axis:
+    type: object
+    additionalProperties: false
+    required: [key, values]
+    properties:
+      key:
+        description: dotted spec key (e.g. loading.strain_rate), or a list of keys that move
+          together (each value then a list, one per key)
+        anyOf:
+          - {type: string, pattern: "^[a-z_]+(\\.[a-z_]+)*$"}
+          - {type: array, items: {type: string}, minItems: 2}
+      values: {type: array}
   sceneParams:
     type: object
     additionalProperties: false

@@ -11,7 +11,7 @@ Rows (one run each through the runner, mu = 1000 Pa s, sigma_diff = 100 Pa):
 
 ``yade_ms, exchange_ms, sph_ms, handback_ms, band_ms`` are the run's own mean cost per
 coupling interval (k fluid steps); ``per_fluid_step_ms`` = their sum / k. At the quick
-resolution, for every k, ``yade_scripts/bench_coupling.py`` times the coupled step, the bare
+resolution, for every k, ``benchmarks/coupling/cost.py`` times the coupled step, the bare
 SPH step and the bare YADE step of the same particles interleaved in one process (``bench_*``
 columns, 100 finely interleaved rounds; the cost targets are evaluated on these: the fraction
 on the coupled step's own split, the 1.25 x ratio on process CPU time against the coupled
@@ -44,12 +44,12 @@ cases.append((f"scaling_re{4 * re0:g}", {"fluid": {"reynolds": 4 * re0, "couplin
 
 
 def bench(spec_path: Path, k: int) -> dict:
-    b = subprocess.run([sm.params.py, str(ROOT / "yade_scripts/bench_coupling.py"),
+    b = subprocess.run([sm.params.py, str(ROOT / "benchmarks/coupling/cost.py"),
                         str(spec_path), str(sm.params.bench_steps), str(sm.params.bench_rounds),
                         str(k)], capture_output=True, text=True)
     line = [s for s in b.stdout.splitlines() if s.startswith("RESULT ")]
     if not line:
-        print(f"bench_coupling failed for {spec_path} k={k}:\n{b.stderr[-3000:]}",
+        print(f"coupling benchmark failed for {spec_path} k={k}:\n{b.stderr[-3000:]}",
               file=sys.stderr)
         return {}
     r = json.loads(line[-1][7:])

@@ -11,7 +11,8 @@ from pathlib import Path
 import pandas as pd
 
 from analysis.pure_shear import run_summary
-from workflow.specs import deep_merge, sph_pure_shear_plan
+from scenes.ch6_3 import sph_pure_shear_plan
+from workflow.specs import deep_merge
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -32,7 +33,7 @@ def run(py: str, spec: dict, out: Path) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     (out / "spec.json").write_text(json.dumps(spec, indent=1))
     plan = sph_pure_shear_plan(spec)
-    r = subprocess.run([py, str(ROOT / "yade_scripts/run_scene.py"), "--spec",
+    r = subprocess.run([py, str(ROOT / "scenes/run_scene.py"), "--spec",
                         str(out / "spec.json"), "--out", str(out)], capture_output=True,
                        text=True)
     (out / "run.log").write_text(r.stdout + r.stderr)

@@ -1,6 +1,6 @@
 """Snakemake script: issue 6 item 5, what the quick preset loses. For each ch7_fidelity case
 (the thesis's pinch-and-swell c = 0.1 / f = 0.015 and torn c = 0.15 / f = 0.01, and
-c = 0.01 / f = 0.01, torn at quick), the quick run (workflow.specs.CH7_FIDELITY) next to the
+c = 0.01 / f = 0.01, torn at quick), the quick run (CH7_FIDELITY, workflow/rules/ch7.smk) next to
 same case loaded 4x slower (ch7_fidelity), with the claim metrics of both and the thesis's
 expected structure type."""
 

@@ -7,10 +7,10 @@
   matrix-matrix and matrix-layer bonds, "the bonds between the matrix and the layer have the
   same properties as the bonds between the matrix particles"); this hook gives the layer-layer
   bonds the layer's constants (``bonded2``: E2, C2) through the same
-  :func:`yade_scripts.materials.set_brittle_beam_bonds` applied to those interactions only, and
+  :func:`yade_scripts.bonds.set_brittle_beam_bonds` applied to those interactions only, and
   re-checks the time step (a stiffer layer lowers the critical step).
 * the elastic setup's translational ``DampingPrms("Damping", 0.01)`` is
-  :class:`yade_scripts.materials.LinearDamping` (force -gamma m v, integrated exactly over
+  :class:`yade_scripts.hooks.LinearDamping` (force -gamma m v, integrated exactly over
   ``every`` steps, as RotationalDamping does for spins); the family leaves out the discs whose
   velocity a boundary row prescribes.
 """
@@ -20,7 +20,8 @@ from __future__ import annotations
 import time
 from types import SimpleNamespace
 
-from yade_scripts import materials as mat
+from yade_scripts import bonds
+from yade_scripts import timestep as tstep
 
 
 class LayerBonds:
@@ -43,8 +44,8 @@ class LayerBonds:
         t = time.perf_counter()
         lay = self.layer
         sub = [i for i in O.interactions if i.id1 in lay and i.id2 in lay]
-        self.n_set = mat.set_brittle_beam_bonds(SimpleNamespace(interactions=sub),
+        self.n_set = bonds.set_brittle_beam_bonds(SimpleNamespace(interactions=sub),
                                                 **self.constants)
         self.done = True
-        mat.check_time_step(O)  # ValueError (clear message) if the layer's bonds are too stiff
+        tstep.check_time_step(O)  # ValueError (clear message) if the layer's bonds are too stiff
         self.seconds += time.perf_counter() - t

@@ -1,10 +1,10 @@
 """Stability table of the bonded material at its extremes (issue 4, item 7).
 
-Usage: python yade_scripts/bench_extremes.py --out CSV [--workdir DIR] [--steps N]
+Usage: python benchmarks/dem/extremes.py --out CSV [--workdir DIR] [--steps N]
 
 Each case is the smoke-size biaxial calibration scene (``bonded_calibration_biaxial``, variant
 ``s0.01``, preset ``smoke``: 10 x 20, radii 0.2-1) with overrides, run by the one runner
-(``yade_scripts/run_scene.py``, a subprocess per case) for the same model time (``--steps`` at
+(``scenes/run_scene.py``, a subprocess per case) for the same model time (``--steps`` at
 dt fraction 0.5, proportionally more steps at smaller fractions), loaded at strain rate 1e-3 so
 that bonds break within the run. Outcome: ``stable`` (the target step was reached, no guard
 fired), ``refused`` (the runner refused the scene before running it, exit 2) or ``failed``
@@ -61,12 +61,11 @@ def main(argv=None) -> int:
     ap.add_argument("--workdir", type=Path, default=ROOT / "results/benchmarks/dem_extremes_work")
     ap.add_argument("--steps", type=int, default=12000, help="steps at dt fraction 0.5")
     a = ap.parse_args(argv)
-    import yaml
 
+    from packing.generate import generate
     from workflow import specs
-    from yade_scripts.packing import generate
 
-    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg = specs.load_config()
     base = specs.resolve(cfg, "bonded_calibration_biaxial", "s0.01", "smoke")
     p = base["packing"]
     a.workdir.mkdir(parents=True, exist_ok=True)
@@ -93,7 +92,7 @@ def main(argv=None) -> int:
         out.mkdir(parents=True, exist_ok=True)
         (out / "spec.json").write_text(json.dumps(spec, indent=1))
         t = time.time()
-        proc = subprocess.run([sys.executable, str(ROOT / "yade_scripts/run_scene.py"),
+        proc = subprocess.run([sys.executable, str(ROOT / "scenes/run_scene.py"),
                                "--spec", str(out / "spec.json"), "--packing", str(pk_path),
                                "--out", str(out)], capture_output=True, text=True,
                               env={**os.environ, "OMP_NUM_THREADS": "1"})

@@ -1,7 +1,7 @@
 """Interleaved cost benchmark of the ch. 6.3 coupled step (issue 5): the coupled step against
 the bare YADE step and the bare SPH step of the same particles, in one process.
 
-``python yade_scripts/bench_coupling.py SPEC.json [steps] [rounds] [interval]`` prints
+``python benchmarks/coupling/cost.py SPEC.json [steps] [rounds] [interval]`` prints
 ``RESULT {json}``. After a warm-up of the coupled scene (``PureShearStepper``), ``rounds``
 short rounds are run (default 100 x 20 steps, finely interleaved so that the load of the shared
 machine hits all three alike); each round times, back to back:
@@ -50,10 +50,10 @@ def main(argv=None) -> int:
     from yade import O, Subdomain
 
     numba.set_num_threads(1)
-    from sph_plugin.coupling import _kick_drift
+    from coupling.bridge import _kick_drift
+    from scenes import ch6_3 as sc
     from sph_plugin.integrator import Solver
     from sph_plugin.state import ParticleState
-    from yade_scripts import scenes_coupled as sc
 
     info = sc.build_sph_pure_shear(spec, O, {})
     st = sc.PureShearStepper(spec, info, O)

@@ -1,6 +1,6 @@
 """Dense 2D polydisperse disc packings (model units).
 
-Method: the geometric tangent-insertion generator of :mod:`yade_scripts.insert_gen` (the method of
+Method: the geometric tangent-insertion generator of :mod:`packing.insert_gen` (the method of
 ESyS gengeo's InsertGenerator2D, which the thesis used): every disc touches three objects (discs
 or box sides) and no two discs overlap (to ~1e-10 r_min, round-off). It runs in numba, without
 YADE: a 20k-disc packing takes well under a second after compilation. The earlier interim YADE
@@ -62,7 +62,7 @@ def generate(
     Returns a dict of numpy arrays ``pos`` (N, 2), ``radius`` (N,) and a ``quality`` dict.
     Deterministic for a seed. Ids are ordered bottom-to-top, left-to-right.
     """
-    from yade_scripts.insert_gen import insert_packing
+    from packing.insert_gen import insert_packing
 
     t0 = time.time()
     pos, rad, trials = insert_packing(width, height, r_min, r_max, seed)

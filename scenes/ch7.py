@@ -1,18 +1,17 @@
 """Chapter 7 scene family (issue 6): oblique boudinage under pure shear, DEM only, model units.
-Registered into ``scenes.FAMILIES``.
 
 ``boudinage_pure_shear`` - the thesis's "ductile matrix" setup (ch. 7.2, appendix script):
 
 * a packing of the rectangle [0, W] x [0, H]; the discs inside an oblique layer
   (``geometry``: ``dip`` in degrees, the layer dipping *down to the right*, i.e. its direction is
   ``-dip`` anticlockwise from +x; ``thickness``; ``length``; ``ends`` open / round_welded /
-  square_welded, :func:`yade_scripts.regions.oblique_layer`) through the model centre are the
+  square_welded, :func:`packing.regions.oblique_layer`) through the model centre are the
   brittle layer (tag 1), the others the matrix (tag 0);
 * layer discs: bonded ``CohFrictMat`` (BrittleBeam-analogue, ESyS 2D constants with
   ``bond_model: brittle_beam``; micro cohesion ``material.cohesion``, tan phi 0.6); bonds only
   between layer discs (made at the first step); after breaking, frictional contacts (mu = 0.6);
 * matrix: the quasi-viscous matrix (``NRotElastic`` k + ``LinearDashpot`` alpha, cutoff) in
-  numba (:class:`yade_scripts.materials.ViscousMatrixHook`). The hook acts on *every* pair of
+  numba (:class:`yade_scripts.hooks.ViscousMatrixHook`). The hook acts on *every* pair of
   discs, layer included (thesis: ``elastic1``/``dashpot1`` with tag mask 0 act on all pairs, so
   the brittle layer is itself viscous, ../shared/docs/esys-to-yade.md); with
   ``material.layer_double`` (default true) layer-layer pairs get twice the elastic and dashpot
@@ -21,7 +20,7 @@ Registered into ``scenes.FAMILIES``.
   YADE computes no matrix-matrix and no matrix-layer interaction (group masks below), only
   layer-layer bonds/contacts and disc-wall contacts;
 * rotational damping ``material.rot_damping`` (thesis 0.01) on all discs
-  (:class:`yade_scripts.materials.RotationalDamping`); NewtonIntegrator damping 0;
+  (:class:`yade_scripts.hooks.RotationalDamping`); NewtonIntegrator damping 0;
 * walls (YADE boxes, frictionless, repulsive): left and right displacement-controlled, moving
   apart at ``0.5 x loading.strain_rate x W0`` each after the linear ramp t0..t1 (thesis: each
   wall at ``W eps_d`` with eps_d = 2e-5, so the engineering extension rate of the model is
@@ -38,9 +37,9 @@ Matrix types (``material.matrix``, default ``ductile`` = the above):
   default ``young``) and ``material.matrix_cohesion`` (C1); every bond, matrix-matrix *and*
   matrix-layer, gets the matrix's BrittleBeam constants (thesis: interface bonds = matrix
   bonds), then layer-layer bonds the layer's (E2 = ``young``, C2 = ``cohesion``;
-  :class:`yade_scripts.scenes_ch7_matrix.LayerBonds`). No quasi-viscous hook. Translational and
+  :class:`scenes.ch7_matrix.LayerBonds`). No quasi-viscous hook. Translational and
   rotational viscous damping ``material.damping`` / ``rot_damping`` (thesis 0.01 each,
-  :class:`~yade_scripts.materials.LinearDamping`). Side walls soft-bonded (thesis
+  :class:`~yade_scripts.hooks.LinearDamping`). Side walls soft-bonded (thesis
   ``NRotSoftBondedWallPrms``): the matrix discs within r_max of a side edge move with their
   wall along x and slide freely along it (:class:`yade_scripts.controllers.BoundRow` ``soft``);
   their contact-force sums are recorded as ``left_row_fx`` / ``right_row_fx``. The thesis uses
@@ -53,7 +52,8 @@ Matrix types (``material.matrix``, default ``ductile`` = the above):
   only pairs whose both discs are flagged). YADE computes bonds/contacts among layer and band
   discs (band-layer bonds with the band's constants) and disc-wall contacts.
 
-Time step: ``run.dt_factor x r_min sqrt(density / young)`` (``workflow.specs.scene_dt``), known
+Time step: ``run.dt_factor x r_min sqrt(density / young)``
+(``yade_scripts.timestep.scene_dt``), known
 before the run so ``loading.final_strain`` gives the step count (thesis nt formula); the runner
 refuses a dt above the critical estimate (bond rotation of the smallest discs is the limit:
 ~0.07 r_min sqrt(rho/E)). Mass scaling = ``material.density`` > 1 (dt grows as sqrt(density)).
@@ -61,22 +61,21 @@ refuses a dt above the critical estimate (bond rotation of the smallest discs is
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from workflow.specs import scene_dt
+from packing import regions
+from scenes import ch7_matrix as mx
+from scenes.registry import BONDED_KEYS, PACKING_KEYS, RUN_KEYS, ConfigError, Family
+from yade_scripts import bonds
 from yade_scripts import controllers as ctl
+from yade_scripts import engines as eng
+from yade_scripts import hooks as hk
 from yade_scripts import materials as mat
-from yade_scripts import regions
-from yade_scripts import scenes_ch7_matrix as mx
+from yade_scripts.timestep import scene_dt, steps_for_strain
 
-# group masks: walls see everyone; layer and matrix never meet in YADE (the hook does those
-# pairs); matrix-matrix pairs are skipped by the collider's avoidSelfInteractionMask
-WALL_MASK = 0b110
-MATRIX_MASK = 0b010
-LAYER_MASK = 0b100
-AVOID_MASK = 0b010
+# group masks (yade_scripts.engines): walls see everyone; layer and matrix never meet in YADE
+# (the hook does those pairs); matrix-matrix pairs are skipped by the collider's
+# avoidSelfInteractionMask
 
 
 def layer_angle(spec) -> float:
@@ -146,7 +145,7 @@ def build_boudinage_pure_shear(spec, O, packing) -> dict:
         b = utils.sphere((float(x), float(y), 0.0), float(r), material=by_tag[int(tg)])
         b.state.blockedDOFs = "zXY"
         mat.set_disc_mass(b, m["density"])
-        b.groupMask = MATRIX_MASK if tg == DUCTILE_TAG else LAYER_MASK
+        b.groupMask = eng.MATRIX_MASK if tg == DUCTILE_TAG else eng.LAYER_MASK
         pids.append(O.bodies.append(b))
     rmax = float(np.max(rad))
     # soft-bonded side walls (elastic / double): elastic matrix discs within r_max of an edge
@@ -165,20 +164,20 @@ def build_boudinage_pure_shear(spec, O, packing) -> dict:
         ("top", (0.5 * w, h + t, 0), (1.5 * w, t, 4 * rmax), True, 1),
     ):
         bid = ctl.make_wall(O, c, half, wmat, dynamic=dyn, axis=axis, mass=wall_mass)
-        O.bodies[bid].groupMask = WALL_MASK
+        O.bodies[bid].groupMask = eng.WALL_MASK
         walls[name] = bid
     # bonds made at touch (detection 1.0, then widened below for the bonding step); no
     # matrix-matrix interactions in YADE; Cundall-Strack contacts for the FrictMat matrix discs
-    O.engines = mat.bonded_engines(1.0, 0.0, avoid_mask=AVOID_MASK, frictional=True)
+    O.engines = eng.bonded_engines(1.0, 0.0, avoid_mask=eng.AVOID_MASK, frictional=True)
     # bonds at the first step between layer discs within bond_detection_factor of touching
-    # (materials.finish_bonding resets the factor to 1 after it)
-    mat.set_detection_factor(O, m["bond_detection_factor"])
+    # (bonds.finish_bonding resets the factor to 1 after it)
+    bonds.set_detection_factor(O, m["bond_detection_factor"])
     O.dt = scene_dt(spec)
     beam = m.get("bond_model", "brittle_beam") == "brittle_beam"
     layer_consts = {"young": m["young"], "poisson": m["poisson"], "cohesion": m["cohesion"],
                     "tan_phi": m["tan_phi"]}
     # every bond first gets the elastic matrix's constants (interface = matrix bonds); the
-    # LayerBonds hook then sets the layer-layer ones (scenes_ch7_matrix)
+    # LayerBonds hook then sets the layer-layer ones (scenes.ch7_matrix)
     consts = ((layer_consts if kind == "ductile" else
                {**layer_consts, "young": e_young, "cohesion": m["matrix_cohesion"]})
               if beam else None)
@@ -223,7 +222,7 @@ def hooks_boudinage_pure_shear(spec, info, O) -> list:
                   else np.zeros(len(ids), bool))
         if kind == "ductile":
             double &= tags == LAYER_TAG
-        hooks.append(mat.ViscousMatrixHook(O, ids, m["stiffness"], m["viscosity"],
+        hooks.append(hk.ViscousMatrixHook(O, ids, m["stiffness"], m["viscosity"],
                                            m.get("cutoff", 1.0), double=double,
                                            dash_half=m.get("dash_half", False)))
     if kind != "ductile" and info.get("layer_constants"):
@@ -231,22 +230,31 @@ def hooks_boudinage_pure_shear(spec, info, O) -> list:
                                     if t == LAYER_TAG], info["layer_constants"]))
     g = m.get("rot_damping", 0.0)
     if g > 0:
-        hooks.append(mat.RotationalDamping(O, ids, g))
+        hooks.append(hk.RotationalDamping(O, ids, g))
     gl = m.get("damping", 0.0)
     if kind == "elastic" and gl > 0:
         bound = {int(i) for r in (info.get("rows") or {}).values() for i in r}
-        hooks.append(mat.LinearDamping(O, [i for i in ids if int(i) not in bound], gl))
+        hooks.append(hk.LinearDamping(O, [i for i in ids if int(i) not in bound], gl))
     return hooks
 
 
-def expected_steps(spec) -> int:
-    """Thesis nt: (t0 + t1)/2 + final_strain / (strain_rate dt) (for tests and cost)."""
-    ld = spec["loading"]
-    return int(math.ceil(0.5 * (ld["t0"] + ld["t1"])
-                         + ld["final_strain"] / (ld["strain_rate"] * scene_dt(spec))))
+def check_matrix(spec: dict, where: str) -> None:
+    """Matrix types: elastic and double need the elastic matrix's bond cohesion; double needs a
+    band thicker than the layer."""
+    m, g = spec["material"], spec["geometry"]
+    kind = m.get("matrix", "ductile")
+    if kind in ("elastic", "double") and "matrix_cohesion" not in m:
+        raise ConfigError(f"{where}: material.matrix = {kind} needs material.matrix_cohesion "
+                          "(>= 0, the elastic matrix's micro cohesion)")
+    if kind == "double" and not g.get("band_thickness", 0) > g["thickness"]:
+        raise ConfigError(f"{where}: material.matrix = double needs geometry.band_thickness "
+                          f"> geometry.thickness = {g['thickness']} (got "
+                          f"{g.get('band_thickness')})")
 
 
-FAMILIES_CH7 = {
-    "boudinage_pure_shear": (build_boudinage_pure_shear, attach_boudinage_pure_shear,
-                             hooks_boudinage_pure_shear),
-}
+BOUDINAGE_PURE_SHEAR = Family(
+    "boudinage_pure_shear", build_boudinage_pure_shear, attach_boudinage_pure_shear,
+    {"packing": PACKING_KEYS, "material": BONDED_KEYS + ("stiffness", "viscosity"),
+     "loading": ("strain_rate", "t0", "t1", "confining_stress", "final_strain"),
+     "run": RUN_KEYS, "guards": ("max_speed",), "geometry": ("dip", "thickness", "ends")},
+    hooks=hooks_boudinage_pure_shear, derive=steps_for_strain, check=check_matrix)

@@ -1,6 +1,6 @@
 """Run one scene variant headless inside YADE (module mode: no network servers).
 
-Usage: python yade_scripts/run_scene.py --spec SPEC.json --packing PACKING.npz --out RUN_DIR
+Usage: python scenes/run_scene.py --spec SPEC.json --packing PACKING.npz --out RUN_DIR
        [--threads N]
 
 Exit codes: 0 reached the target step (or was already complete); 2 bad input; 3 diverged (a
@@ -173,18 +173,12 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
     import numba
     from yade import O
 
-    from yade_scripts import materials
+    from scenes.registry import family
+    from yade_scripts import bonds
+    from yade_scripts import timestep as tstep
     from yade_scripts.recorder import Recorder
-    from yade_scripts.scenes import FAMILIES
 
-    family = FAMILIES[spec["family"]]
-    build, attach = family[0], family[1]
-    # optional third element: per-step Python hooks (e.g. the viscous matrix forces), built after
-    # the scene exists or is loaded; families without it run no per-step Python beyond controllers
-    make_hooks = family[2] if len(family) > 2 else None
-    # optional fourth element: a stepper factory (coupled scenes): its step() replaces O.step(),
-    # its numpy state is checkpointed next to O.save (save/load of an .npz), meta() -> meta.json
-    make_stepper = family[3] if len(family) > 3 else None
+    fam = family(spec["family"])
     r = spec["run"]
     target = int(r["steps"])
     work = out / "work"
@@ -205,7 +199,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
         print(f"[run] resuming from {ck.name} at step {resume_step}", flush=True)
     else:
         packing = dict(np.load(packing_path)) if packing_path else {}
-        info = build(spec, O, packing)
+        info = fam.build(spec, O, packing)
         if r["vtk_every"]:
             from yade.wrapper import VTKRecorder
 
@@ -217,9 +211,9 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                                                  recorders=["spheres", "boxes"],
                                                  iterPeriod=int(r["vtk_every"]))]
         resume_step = None
-    ctrls = attach(spec, info)
-    hooks = make_hooks(spec, info, O) if make_hooks else []
-    stepper = make_stepper(spec, info, O) if make_stepper else None
+    ctrls = fam.attach(spec, info)
+    hooks = fam.hooks(spec, info, O) if fam.hooks else []
+    stepper = fam.stepper(spec, info, O) if fam.stepper else None
     if stepper is not None and ck is not None:
         stepper.load(ck.with_name(ck.name.replace(".yade.gz", ".npz")), O)
     rec = Recorder(O, out, {k: tuple(v) for k, v in info["walls"].items()}, info["particle_ids"],
@@ -252,11 +246,11 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
             stepper.step() if stepper is not None else O.step()
             step = O.iter
             if step == 1:
-                materials.finish_bonding(O, info.get("bond_constants"))
+                bonds.finish_bonding(O, info.get("bond_constants"))
                 rec.init_bonds()
                 # bonds exist only now: the stability check runs after the bonding step
                 try:
-                    crit = materials.check_time_step(O, hooks)
+                    crit = tstep.check_time_step(O, hooks)
                 except ValueError as exc:
                     raise Refused(str(exc)) from None
                 print(f"[run] dt = {O.dt:.4g}, critical estimate {crit:.4g} "

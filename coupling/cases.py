@@ -1,6 +1,6 @@
 """Small coupled SPH-YADE scenes that verify the bridge (run in a fresh process each).
 
-``python -m sph_plugin.coupling_cases CASE [key=value ...]`` prints one JSON line of results;
+``python -m coupling.cases CASE [key=value ...]`` prints one JSON line of results;
 ``tests/test_coupling.py`` asserts them. Cases (2D, SI, dx = 1 mm, h = dx, quintic kernel,
 mu = 10 Pa s, c0 = 1 m/s):
 
@@ -24,10 +24,10 @@ import time
 
 import numpy as np
 
-from .boundaries import lattice
-from .config import Domain, SPHConfig
-from .coupling import CouplingBridge
-from .state import FLUID, make_particles
+from coupling.bridge import CouplingBridge
+from sph_plugin.boundaries import lattice
+from sph_plugin.config import Domain, SPHConfig
+from sph_plugin.state import FLUID, make_particles
 
 DX = 1e-3
 RHO0 = 1000.0

@@ -1,4 +1,4 @@
-"""Generate one packing: python yade_scripts/make_packing.py --width W --height H --r-min A
+"""Generate one packing: python packing/make_packing.py --width W --height H --r-min A
 --r-max B --seed S --out results/packings/<id>.npz  (writes <id>.npz and <id>.json)."""
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from yade_scripts.packing import generate  # noqa: E402
+from packing.generate import generate  # noqa: E402
 
 
 def main(argv=None) -> int:

@@ -1,7 +1,7 @@
 """Benchmark: our runner's per-step Python (controllers, hooks, recorder, bond-event detection,
 guards) against bare YADE on the same 20k-particle bonded scene (issue 4, item 6).
 
-Usage: python yade_scripts/bench_overhead.py --threads N --steps S --out CSV [--rounds R]
+Usage: python benchmarks/dem/overhead.py --threads N --steps S --out CSV [--rounds R]
 
 One scene is built once (bonding step and a warm-up not timed); the variants then run in
 interleaved rounds of S steps on the same, continuing scene (bare, ours, bare, ours, ...), so
@@ -13,7 +13,7 @@ overhead_vs_bare_cpu), and, measured inside each round, the time of our Python b
 over the time inside ``O.step()`` (python_over_step_min / _median: the overhead a loaded
 machine cannot fake, since both are timed in the same loop), full_scans, note. Variants:
 - ``bare``: ``O.run(S)`` with no Python between steps (the Python thread sleeps in 1 ms polls);
-- ``runner``: the runner's per-step work as ``yade_scripts/run_scene.py`` does it: controllers,
+- ``runner``: the runner's per-step work as ``scenes/run_scene.py`` does it: controllers,
   hooks (rotational damping at its default interval), ``O.step()``, ``Recorder.watch`` after
   every step (bond-break events recorded every step: every bond read from memory by
   ``yade_scripts/raw_bonds.py``, checked against the API every 1000 steps), time series +
@@ -88,31 +88,31 @@ def main(argv=None) -> int:
     from yade_scripts.yade_env import import_yade
 
     import_yade(threads=a.threads, pypi_vtk=False)
-    import yaml
     from yade import O
 
+    from packing.generate import generate
+    from scenes.registry import family
+    from scenes.run_scene import check_guards
     from workflow import specs
-    from yade_scripts import materials
-    from yade_scripts.packing import generate
+    from yade_scripts import bonds
+    from yade_scripts import hooks as hk
     from yade_scripts.recorder import Recorder
-    from yade_scripts.run_scene import check_guards
-    from yade_scripts.scenes import FAMILIES
 
-    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg = specs.load_config()
     spec = specs.resolve(cfg, "bonded_calibration_biaxial", "s0.01", "quick")
     spec["packing"].update({"width": a.width, "height": a.height})
     # loading from the first step, so the timed rounds see a loaded, evolving sample
     spec["loading"].update({"t0": 0, "t1": 1})
     pk = generate(a.width, a.height, spec["packing"]["r_min"], spec["packing"]["r_max"], 1)
-    build, attach, hooks_of = FAMILIES["bonded_biaxial"]
+    fam = family("bonded_biaxial")
     O.reset()
-    info = build(spec, O, pk)
+    info = fam.build(spec, O, pk)
     O.step()  # bonding step (not timed)
-    materials.finish_bonding(O, info.get("bond_constants"))
-    ctrls = attach(spec, info)
-    hooks = hooks_of(spec, info, O)
+    bonds.finish_bonding(O, info.get("bond_constants"))
+    ctrls = fam.attach(spec, info)
+    hooks = fam.hooks(spec, info, O)
     rd = hooks[0]
-    legacy_rd = materials.RotationalDamping(O, info["particle_ids"], rd.gamma, every=10)
+    legacy_rd = hk.RotationalDamping(O, info["particle_ids"], rd.gamma, every=10)
     n = len(info["particle_ids"])
     tmp = tempfile.TemporaryDirectory()
     rec = Recorder(O, Path(tmp.name), {k: tuple(v) for k, v in info["walls"].items()},

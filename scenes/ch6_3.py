@@ -1,4 +1,4 @@
-"""Coupled SPH-DEM scene families (issue 5). Registered into ``scenes.FAMILIES``.
+"""Coupled SPH-DEM scene families (issue 5).
 
 This module imports nothing of ``sph_plugin`` at import time: a DEM-only scene never loads the
 SPH code (the imports are inside the functions that build the coupled scene).
@@ -11,7 +11,7 @@ SPH code (the imports are inside the functions that build the coupled scene).
   right). The top and bottom rows extend past the corners (``block.extension`` sites beyond the
   side layers); where groups overlap at the corners they do not interact (thesis: the DEM
   particles of different boundaries do not interact).
-* SPH-type coupling (``sph_plugin.coupling.CouplingBridge``): every boundary particle near the
+* SPH-type coupling (``coupling.bridge.CouplingBridge``): every boundary particle near the
   fluid is a virtual SPH particle (density, pressure and viscous sums) and receives the SPH
   force, which YADE's NewtonIntegrator applies (``setPermF``). Coupling interval k =
   ``fluid.coupling_interval`` (default 1: the same dt on both sides): the fluid sub-cycles k
@@ -36,7 +36,7 @@ SPH code (the imports are inside the functions that build the coupled scene).
   eps_yy = ln(Ly/Ly0); the thesis's eps = eps_xx - eps_yy; for an incompressible Newtonian
   fluid in plane-strain pure shear sigma_diff = 2 mu d(eps_xx - eps_yy)/dt = 4 mu |d eps_yy/dt|.
 
-Scaling: ``workflow.specs.sph_pure_shear_plan`` (density scaling to a block Reynolds number,
+Scaling: :func:`sph_pure_shear_plan` (density scaling to a block Reynolds number,
 sound speed from a bulk modulus of ``bulk_over_stress x max(sigma_diff, mean_stress +
 sigma_diff/2)``); a plan needing more than
 ``run.max_steps`` is refused before anything runs (exit code 2) with the estimated steps.
@@ -44,12 +44,13 @@ sigma_diff/2)``); a plan needing more than
 
 from __future__ import annotations
 
+import math
 import time
 from collections import deque
 
 import numpy as np
 
-from workflow.specs import sph_pure_shear_plan
+from scenes.registry import RUN_KEYS, ConfigError, Family
 
 GROUPS = ("bottom", "top", "left", "right")
 AXIS = (1, 1, 0, 0)  # wall normal axis of each group
@@ -66,6 +67,73 @@ class CoupledDiverged(RuntimeError):
     """The runner maps ``diverged = True`` to exit code 3 (a guard fired)."""
 
     diverged = True
+
+
+# largest YADE step of the ch. 6.3 boundary particles, in units of rho h^2 / mu: YADE integrates
+# their viscous coupling to the fluid explicitly with k dt (multi-rate). Measured on the quick
+# block (dt = 0.125 rho h^2/mu): k dt = 0.25 and 0.5 ran, 0.75 and 1.0 diverged within 100 steps.
+DT_DEM_MAX_VISCOUS = 0.5
+
+
+def sph_pure_shear_plan(spec: dict) -> dict:
+    """Physical parameters, time step and step count of a chapter-6.3 pure-shear run (SI).
+
+    Block: nx x ny fluid particles on a triangular lattice (spacing dx = width / nx, row
+    distance dy = dx sqrt(3)/2), height ny dy. Expected rates (incompressible plane strain,
+    sigma_diff = 4 mu |d eps_yy/dt| = 2 mu d(eps_xx - eps_yy)/dt): rate_yy = sigma_diff/(4 mu).
+    Density: ``fluid.density`` [kg/m^3] if given (1000 = the thesis, no scaling), else density
+    (mass) scaling to the block Reynolds number ``fluid.reynolds`` = rho rate_yy W H / mu.
+    Sound speed from the bulk modulus K = rho c0^2 = bulk_over_stress x the largest stress in
+    the block, max(sigma_diff, mean_stress + sigma_diff/2) (density varies by
+    ~1/bulk_over_stress). The absolute pressure counts, not only the differential stress: the
+    mean stress is carried as background pressure, and a particle whose kernel is not filled
+    (the corners, where two boundary groups meet) feels a net force ~ p/rho that its density
+    change p/K must balance. With K = 100 sigma_diff, mean stress 25 sigma_diff (quick case
+    mu1000_s40) gave p/K = 0.25 and the bottom-left corner particle lost 20 % of its density
+    (the guard stopped the run at eps = 0.098); with this K, 0.9 %.
+    dt = dt_factor x min(CFL 0.25 h/(c0 + u), viscous 0.125 h^2 rho/mu): the limits of
+    sph_plugin.timestep (Morris 1997), checked against it by the family. Steps: the ramp
+    costs half its length, then final_strain of eps_xx - eps_yy at 2 rate_yy.
+    Coupling interval k = ``fluid.coupling_interval`` (default 1; integer >= 1, ConfigError
+    otherwise): k fluid steps dt per YADE step k dt. ``steps`` counts YADE steps (= the
+    runner's run.steps, coupling intervals), ``fluid_steps`` = k x steps the fluid steps.
+    """
+    b, f, ld = spec["block"], spec["fluid"], spec["loading"]
+    width = float(b["width"])
+    dx = width / b["nx"]
+    dy = dx * math.sqrt(3.0) / 2.0
+    height = b["ny"] * dy
+    h = b["h_over_dx"] * dx
+    mu = float(f["viscosity"])
+    sd = float(ld["differential_stress"])
+    rate_yy = sd / (4.0 * mu)
+    if "density" in f:
+        rho = float(f["density"])
+        scaling = "none" if rho == 1000.0 else "fixed"
+    else:
+        rho = f["reynolds"] * mu / (rate_yy * width * height)
+        scaling = "reynolds"
+    bulk = f["bulk_over_stress"] * max(sd, float(ld["mean_stress"]) + 0.5 * sd)
+    c0 = math.sqrt(bulk / rho)
+    u = rate_yy * max(width, height)
+    lim = {"cfl": 0.25 * h / (c0 + u), "viscous": 0.125 * h * h * rho / mu}
+    crit = min(lim, key=lim.get)
+    dt = f["dt_factor"] * lim[crit]
+    t_end = (ld["final_strain"] + 0.5 * ld["ramp_strain"]) / (2.0 * rate_yy)
+    k = f.get("coupling_interval", 1)
+    if isinstance(k, bool) or not isinstance(k, int) or k < 1:
+        raise ConfigError(f"fluid.coupling_interval = {k!r}: must be an integer >= 1 (fluid "
+                          "sub-steps per YADE step)")
+    steps = int(math.ceil(t_end / (k * dt)))
+    return {
+        "dx": dx, "dy": dy, "width": width, "height": height, "h": h, "rho": rho,
+        "scaling": scaling, "reynolds": rho * rate_yy * width * height / mu, "c0": c0,
+        "bulk_modulus": bulk, "rate_yy": rate_yy, "flow_speed": u, "dt": dt,
+        "dt_criterion": crit, "dt_limits": lim, "t_end": t_end,
+        "interval": k, "dt_dem": k * dt, "dt_dem_max": DT_DEM_MAX_VISCOUS * h * h * rho / mu,
+        "steps": steps, "fluid_steps": k * steps,
+        "ramp_steps": int(math.ceil(ld["ramp_strain"] / (2.0 * rate_yy) / dt)),
+    }
 
 
 def _offset(j: int, dx: float) -> float:
@@ -95,7 +163,7 @@ def build_sph_pure_shear(spec, O, packing) -> dict:
     from yade import utils
     from yade.wrapper import FrictMat
 
-    from yade_scripts import materials
+    from yade_scripts import engines as eng
 
     plan = sph_pure_shear_plan(spec)
     b = spec["block"]
@@ -123,7 +191,7 @@ def build_sph_pure_shear(spec, O, packing) -> dict:
     depth = dx
     mass = depth * plan["rho"] * dx * dy  # a boundary particle weighs as much as a fluid one
     # the boundary groups interact with the fluid only: no disc-wall contacts in YADE
-    O.engines = materials.frictional_engines(box_contacts=False)
+    O.engines = eng.frictional_engines(box_contacts=False)
     mat = O.materials.append(FrictMat(density=plan["rho"], young=1e6, poisson=0.3,
                                       frictionAngle=0.0))
     groups, ids, tags = {}, [], []
@@ -179,7 +247,7 @@ class PureShearStepper:
         import numba
 
         # numba's OpenMP layer on 2 threads next to YADE segfaulted in O.step() (measured,
-        # sph_plugin/coupling_cases.py): one numba thread in coupled runs
+        # coupling/cases.py): one numba thread in coupled runs
         numba.set_num_threads(1)
         self.spec, self.info, self.O = spec, info, O
         self.plan = plan = info["plan"]
@@ -239,7 +307,7 @@ class PureShearStepper:
         return cfg
 
     def _make_bridge(self, x, v, rho):
-        from sph_plugin.coupling import CouplingBridge
+        from coupling.bridge import CouplingBridge
         from sph_plugin.state import FLUID, make_particles
 
         p = self.plan
@@ -393,7 +461,18 @@ def stepper_sph_pure_shear(spec, info, O) -> PureShearStepper:
     return PureShearStepper(spec, info, O)
 
 
-# family = (build, attach, hooks, stepper); see yade_scripts/run_scene.py
-FAMILIES_COUPLED = {
-    "sph_pure_shear": (build_sph_pure_shear, attach_sph_pure_shear, None, stepper_sph_pure_shear),
-}
+def _derive_steps(spec: dict) -> None:
+    spec["run"]["steps"] = sph_pure_shear_plan(spec)["steps"]
+
+
+# no packing (the SPH lattice is built by the family); steps follow from the SPH time step
+SPH_PURE_SHEAR = Family(
+    "sph_pure_shear", build_sph_pure_shear, attach_sph_pure_shear,
+    {"block": ("width", "nx", "ny", "layers", "h_over_dx"),
+     "fluid": ("viscosity", "bulk_over_stress", "viscosity_model", "dt_factor"),
+     "loading": ("differential_stress", "mean_stress", "rate_factor", "ramp_strain",
+                 "final_strain", "filter_steps"),
+     "run": tuple(k for k in RUN_KEYS if k not in ("dt_factor", "newton_damping")),
+     "guards": ("max_speed",)},
+    stepper=stepper_sph_pure_shear, derive=_derive_steps, uses_packing=False,
+    checks_own_steps=True)

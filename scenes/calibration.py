@@ -13,9 +13,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from workflow.specs import scene_dt
+from scenes.registry import BONDED_KEYS, PACKING_KEYS, RUN_KEYS, Family
 from yade_scripts import controllers as ctl
+from yade_scripts import engines as eng
+from yade_scripts import hooks as hk
 from yade_scripts import materials as mat
+from yade_scripts import timestep as tstep
+from yade_scripts.timestep import scene_dt, steps_for_strain
 
 
 def _particles(O, packing, material, density, z=0.0):
@@ -47,7 +51,7 @@ def build_bonded_compression(spec, O, packing) -> dict:
     half = (w, t, 4 * rmax)
     bottom = ctl.make_wall(O, (0.5 * w, ymin - t, 0), half, wmat, dynamic=False, axis=1)
     top = ctl.make_wall(O, (0.5 * w, ymax + t, 0), half, wmat, dynamic=False, axis=1)
-    O.engines = mat.bonded_engines(spec["material"]["bond_detection_factor"],
+    O.engines = eng.bonded_engines(spec["material"]["bond_detection_factor"],
                                    spec["run"]["newton_damping"])
     O.dt = spec["run"]["dt_factor"] * utils.PWaveTimeStep()
     return {
@@ -70,7 +74,7 @@ def attach_bonded_compression(spec, info) -> list:
 def _matrix_particles(O, packing, material, density):
     ids = _particles(O, packing, material, density)
     for i in ids:
-        O.bodies[i].groupMask = mat.MATRIX_MASK
+        O.bodies[i].groupMask = eng.MATRIX_MASK
     return ids
 
 
@@ -94,7 +98,7 @@ def build_viscous_pure_shear(spec, O, packing) -> dict:
                            axis=1, mass=wall_mass)
     top = ctl.make_wall(O, (0.5 * w, h + t, 0), (1.5 * w, t, 4 * rmax), wmat, dynamic=True,
                         axis=1, mass=wall_mass)
-    O.engines = mat.matrix_engines()
+    O.engines = eng.matrix_engines()
     O.dt = scene_dt(spec)
     return {
         "walls": {"left": [left, 0, t], "right": [right, 0, -t], "bottom": [bottom, 1, t, 1],
@@ -114,7 +118,7 @@ def attach_viscous_pure_shear(spec, info) -> list:
 
 def hooks_viscous_pure_shear(spec, info, O) -> list:
     m = spec["material"]
-    return [mat.ViscousMatrixHook(O, info["particle_ids"], m["stiffness"], m["viscosity"],
+    return [hk.ViscousMatrixHook(O, info["particle_ids"], m["stiffness"], m["viscosity"],
                                   m.get("cutoff", 1.0), dash_half=m.get("dash_half", False))]
 
 
@@ -130,13 +134,13 @@ def _bonded_setup(spec, O, packing):
                                m["tan_phi"], eta_roll=eta)
     wmat = mat.wall_material(O, m["young"] * m.get("wall_young_factor", 1.0))
     pids = _particles(O, packing, bmat, m["density"])
-    O.engines = mat.bonded_engines(m["bond_detection_factor"], spec["run"]["newton_damping"],
+    O.engines = eng.bonded_engines(m["bond_detection_factor"], spec["run"]["newton_damping"],
                                    rolling_resistance=m.get("rolling_resistance",
                                                             "all_contacts"),
                                    incremental_moments=eta is not None)
     beam = m.get("bond_model", "yade_scaled") == "brittle_beam"
     if beam:
-        crit = mat.brittle_beam_critical_dt(packing["pos"], packing["radius"], m["density"],
+        crit = tstep.brittle_beam_critical_dt(packing["pos"], packing["radius"], m["density"],
                                             m["young"], m["poisson"], m["bond_detection_factor"])
         O.dt = spec["run"]["dt_factor"] * crit
     else:
@@ -219,21 +223,24 @@ def attach_bonded_tension(spec, info) -> list:
 
 def hooks_bonded(spec, info, O) -> list:
     g = spec["material"].get("rot_damping", 0.0)
-    return [mat.RotationalDamping(O, info["particle_ids"], g)] if g > 0 else []
+    return [hk.RotationalDamping(O, info["particle_ids"], g)] if g > 0 else []
 
 
-FAMILIES = {
-    "bonded_biaxial": (build_bonded_biaxial, attach_bonded_biaxial, hooks_bonded),
-    "bonded_tension": (build_bonded_tension, attach_bonded_tension, hooks_bonded),
-    "viscous_pure_shear": (build_viscous_pure_shear, attach_viscous_pure_shear,
-                           hooks_viscous_pure_shear),
-    "bonded_compression": (build_bonded_compression, attach_bonded_compression),
-}
+_BONDED_REQUIRED = {"packing": PACKING_KEYS, "material": BONDED_KEYS,
+                    "loading": ("strain_rate", "t0", "t1"), "run": RUN_KEYS,
+                    "guards": ("max_speed",)}
 
-# coupled SPH-DEM families (issue 5); the module loads no SPH code at import
-from yade_scripts.scenes_coupled import FAMILIES_COUPLED  # noqa: E402
-
-FAMILIES.update(FAMILIES_COUPLED)
-from yade_scripts.scenes_ch7 import FAMILIES_CH7  # noqa: E402 - chapter 7 (issue 6)
-
-FAMILIES.update(FAMILIES_CH7)
+BONDED_COMPRESSION = Family("bonded_compression", build_bonded_compression,
+                            attach_bonded_compression, _BONDED_REQUIRED)
+BONDED_BIAXIAL = Family("bonded_biaxial", build_bonded_biaxial, attach_bonded_biaxial,
+                        {**_BONDED_REQUIRED,
+                         "loading": ("strain_rate", "t0", "t1", "confining_stress")},
+                        hooks=hooks_bonded)
+BONDED_TENSION = Family("bonded_tension", build_bonded_tension, attach_bonded_tension,
+                        _BONDED_REQUIRED, hooks=hooks_bonded)
+VISCOUS_PURE_SHEAR = Family(
+    "viscous_pure_shear", build_viscous_pure_shear, attach_viscous_pure_shear,
+    {"packing": PACKING_KEYS, "material": ("young", "density", "stiffness", "viscosity"),
+     "loading": ("strain_rate", "t0", "t1", "confining_stress"), "run": RUN_KEYS,
+     "guards": ("max_speed",)},
+    hooks=hooks_viscous_pure_shear, derive=steps_for_strain)

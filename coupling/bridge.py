@@ -66,12 +66,12 @@ from collections import deque
 import numba as nb
 import numpy as np
 
-from . import equations as eq
-from . import kernels
-from .config import SPHConfig
-from .neighbours import bin_particles, cell_coords, grid_and_list
-from .state import FLUID, VIRTUAL, ParticleState
-from .timestep import estimate_dt
+from sph_plugin import equations as eq
+from sph_plugin import kernels
+from sph_plugin.config import SPHConfig
+from sph_plugin.neighbours import bin_particles, cell_coords, grid_and_list
+from sph_plugin.state import FLUID, VIRTUAL, ParticleState
+from sph_plugin.timestep import estimate_dt
 
 COUPLING_TYPES = ("sph", "dem")
 PHASES = ("band", "exchange", "sph", "handback", "yade")

@@ -1,0 +1,1 @@
+"""Geometry and packings (no YADE): dense polydisperse disc packings and region selection."""
