@@ -31,13 +31,11 @@ ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
+from scenes.runner import Refused, StepLoop  # noqa: E402
+
 
 class Diverged(RuntimeError):
     """A guard fired: NaN, kinetic-energy blow-up or a particle outside the domain."""
-
-
-class Refused(ValueError):
-    """The scene is refused before it runs (e.g. a time step above the critical one)."""
 
 
 class BudgetExceeded(RuntimeError):
@@ -174,8 +172,6 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
     from yade import O
 
     from scenes.registry import family
-    from yade_scripts import bonds
-    from yade_scripts import timestep as tstep
     from yade_scripts.recorder import Recorder
 
     fam = family(spec["family"])
@@ -230,37 +226,14 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
         raise BudgetExceeded(f"run.steps = {target} exceeds run.max_steps = {r['max_steps']}")
 
     prog = Progress(target, O.iter, r["progress_seconds"])
-    rec_every, ev_every = r["record_every"], r["events_every"]
-    rec.triggers = bool(r.get("event_triggers", True))
-    snap_every, ck_every = r["snapshot_every"], r["checkpoint_every"]
+    loop = StepLoop(O, spec, info, ctrls, hooks, stepper, rec, target, check_guards)
+    ck_every = r["checkpoint_every"]
     if O.iter == 0:
         rec.record(0)
         rec.snapshot(0)
     try:
         while O.iter < target:
-            step = O.iter
-            for c in ctrls:
-                c.apply(O, step)
-            for h in hooks:
-                h.apply(O, step)
-            stepper.step() if stepper is not None else O.step()
-            step = O.iter
-            if step == 1:
-                bonds.finish_bonding(O, info.get("bond_constants"))
-                rec.init_bonds()
-                # bonds exist only now: the stability check runs after the bonding step
-                try:
-                    crit = tstep.check_time_step(O, hooks)
-                except ValueError as exc:
-                    raise Refused(str(exc)) from None
-                print(f"[run] dt = {O.dt:.4g}, critical estimate {crit:.4g} "
-                      f"({O.dt / crit:.2f} of it)", flush=True)
-            rec.watch(step, ev_every)  # cheap trigger every step, full scan when it fires
-            if step % rec_every == 0 or step == target:
-                rec.record(step)
-                check_guards(rec, info, spec["guards"], step)
-            if snap_every and (step % snap_every == 0 or step == target):
-                rec.snapshot(step)
+            step = loop.step()
             if ck_every and step % ck_every == 0 and step < target:
                 rec.flush()
                 name = f"ckpt_{step:09d}"
@@ -280,9 +253,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
                 # resumed run drifted from an uninterrupted one by 1e-3 (bond breaks amplify
                 # round-off). With it, both follow the same arithmetic.
                 O.load(str(ckdir / f"{name}.yade.gz"))
-                for h in hooks:  # cached Subdomain / O.forces methods are stale after a load
-                    h.rebind(O)
-                rec.rebind(O)
+                loop.rebind()
                 if stepper is not None:
                     stepper.load(ckdir / f"{name}.npz", O)
             if time.time() - t_start > r["max_wall_s"]:

@@ -29,7 +29,7 @@ def config():
 def test_ch7_scenes_resolve_every_preset():
     cfg = config()
     for s in CH7:
-        assert cfg["scenes"][s]["family"] == "boudinage_pure_shear"
+        assert specs.scene_definition(cfg, s)["family"] == "boudinage_pure_shear"
         for preset in ("smoke", "quick", "paper"):
             for v in specs.preset_variants(cfg, s, preset):
                 spec = specs.resolve(cfg, s, v, preset)
@@ -44,8 +44,11 @@ def test_ch7_scenes_resolve_every_preset():
 
 def test_ch7_schema_rejects_bad_dip():
     cfg = config()
-    cfg["scenes"]["ch7_rotation"]["variants"]["c0.01_d5.s1"]["geometry"]["dip"] = 95.0
-    with pytest.raises(specs.ConfigError, match="dip"):
+    # a bad value in a grid is refused with its scene, variant and key named
+    cfg["scenes"]["ch7_rotation"]["grids"][0]["axes"]["dip"] = {"key": "geometry.dip",
+                                                                "values": [5.0, 95.0]}
+    with pytest.raises(specs.ConfigError, match=r"ch7_rotation\.variants\.c0\.01_d95\.s1"
+                                                 r"\.geometry\.dip = 95\.0"):
         specs.validate_config(cfg)
 
 

@@ -105,28 +105,52 @@ def test_snakemake_stops_before_any_job(tmp_path):
     assert not (tmp_path / "results").exists()
 
 
-def test_flat_run_dirs_move_under_their_preset(tmp_path):
-    """Runs of the layout before the preset was in the path (results/runs/<scene>/<variant>/)
-    move to results/runs/<preset>/<scene>/<variant>/ with their files; a run whose target
-    exists stays, and so does one without a readable spec."""
-    import json
+def test_grid_names_and_specs():
+    """A grid expands to the product of its axes, last axis fastest, with readable names; a
+    list key moves several spec keys together; preset_values replace an axis at a preset."""
+    grid = {"name": "w{w}.r{rate}.s{seed}",
+            "axes": {"w": {"key": ["packing.width", "packing.height"], "values": [[20.0, 40.0]]},
+                     "seed": {"key": "seed", "values": [1, 2]},
+                     "rate": {"key": "loading.strain_rate", "values": [1.0e-4, 2.5e-4]}},
+            "preset_values": {"paper": {"seed": [3]}}}
+    got = specs.expand_grid(grid, "quick", "g")
+    assert list(got) == ["w20.r1.0e-4.s1", "w20.r2.5e-4.s1", "w20.r1.0e-4.s2", "w20.r2.5e-4.s2"]
+    assert got["w20.r2.5e-4.s2"] == {"packing": {"width": 20.0, "height": 40.0}, "seed": 2,
+                                      "loading": {"strain_rate": 2.5e-4}}
+    assert list(specs.expand_grid(grid, "paper", "g")) == ["w20.r1.0e-4.s3", "w20.r2.5e-4.s3"]
+    assert specs.expand_grid({**grid, "presets": ["paper"]}, "quick", "g") == {}
+    assert [specs.format_value(v) for v in (0.0, 0.005, 0.015, 10.0, 3, 6.25e-5, "open")] == \
+        ["0", "0.005", "0.015", "10", "3", "6.25e-5", "open"]
 
-    runs = tmp_path / "results/runs"
-    flat = (("a", "v1", "quick"), ("a", "v2", "smoke"), ("b", "v1", "quick"))
-    for scene, variant, preset in flat:
-        d = runs / scene / variant
-        d.mkdir(parents=True)
-        (d / "spec.json").write_text(json.dumps({"preset": preset}))
-        (d / "meta.json").write_text(f'{{"status": "completed", "who": "{scene}/{variant}"}}')
-    (runs / "quick/b/v1").mkdir(parents=True)  # already there: b/v1 must not overwrite it
-    (runs / "c/v1").mkdir(parents=True)
-    (runs / "c/v1/spec.json").write_text("not json")
-    moved = specs.migrate_flat_runs(tmp_path)
-    assert sorted(moved) == ["results/runs/a/v1 -> results/runs/quick/a/v1",
-                             "results/runs/a/v2 -> results/runs/smoke/a/v2"]
-    assert json.loads((runs / "quick/a/v1/meta.json").read_text())["who"] == "a/v1"
-    assert json.loads((runs / "smoke/a/v2/meta.json").read_text())["who"] == "a/v2"
-    assert not (runs / "a").exists()  # emptied scene directory removed
-    assert (runs / "b/v1/meta.json").exists() and not (runs / "quick/b/v1/meta.json").exists()
-    assert (runs / "c/v1/spec.json").exists()
-    assert specs.migrate_flat_runs(tmp_path) == []  # a second call moves nothing
+
+def test_grid_name_must_hold_every_axis():
+    grid = {"name": "s{seed}", "axes": {"seed": {"key": "seed", "values": [1, 2]},
+                                        "c": {"key": "material.cohesion", "values": [0.1, 0.2]}}}
+    with pytest.raises(specs.ConfigError, match="both named"):
+        specs.expand_grid(grid, "quick", "g")
+
+
+def test_catalogue_names_unchanged():
+    """The variant names the chapter rules read at quick (a sample of every grid form)."""
+    assert specs.preset_variants(CFG, "viscous_calibration", "quick")[:2] == \
+        ["r1.0e-4.s1", "r2.0e-4.s1"]
+    assert "w28.r8.0e-4.s3" in specs.preset_variants(CFG, "viscous_calibration", "quick")
+    assert specs.preset_variants(CFG, "bonded_calibration_tension", "quick") == \
+        ["c0.01", "w20_seed2", "w20_seed3", "w14_seed1", "w14_seed2", "w14_seed3",
+         "w10_seed1", "w10_seed2", "w10_seed3"]
+    assert specs.preset_variants(CFG, "bonded_calibration_biaxial", "smoke") == \
+        ["s0", "s0.005", "s0.01", "s0.02"]
+    assert specs.preset_variants(CFG, "ch7_ends", "quick") == \
+        ["open", "round_welded", "square_welded", "open.s2", "round_welded.s2",
+         "square_welded.s2", "open.s3", "round_welded.s3", "square_welded.s3"]
+
+
+def test_family_list_comes_from_the_registry():
+    from scenes.registry import families
+
+    schema = specs.load_schema()
+    assert schema["$defs"]["scene"]["properties"]["family"]["enum"] == sorted(families())
+    cfg = copy.deepcopy(CFG)
+    cfg["scenes"]["bonded_compression"]["family"] = "no_such_family"
+    with pytest.raises(specs.ConfigError, match="no_such_family"):
+        specs.validate_config(cfg)

@@ -91,12 +91,10 @@ def main(argv=None) -> int:
     from yade import O
 
     from packing.generate import generate
-    from scenes.registry import family
     from scenes.run_scene import check_guards
+    from scenes.runner import start_in_memory
     from workflow import specs
-    from yade_scripts import bonds
     from yade_scripts import hooks as hk
-    from yade_scripts.recorder import Recorder
 
     cfg = specs.load_config()
     spec = specs.resolve(cfg, "bonded_calibration_biaxial", "s0.01", "quick")
@@ -104,25 +102,19 @@ def main(argv=None) -> int:
     # loading from the first step, so the timed rounds see a loaded, evolving sample
     spec["loading"].update({"t0": 0, "t1": 1})
     pk = generate(a.width, a.height, spec["packing"]["r_min"], spec["packing"]["r_max"], 1)
-    fam = family("bonded_biaxial")
-    O.reset()
-    info = fam.build(spec, O, pk)
-    O.step()  # bonding step (not timed)
-    bonds.finish_bonding(O, info.get("bond_constants"))
-    ctrls = fam.attach(spec, info)
-    hooks = fam.hooks(spec, info, O)
+    tmp = tempfile.TemporaryDirectory()
+    # the runner's own step loop (scenes.runner), on the scene the runner would build
+    loop = start_in_memory(spec, O, pk, tmp.name, target=10**9)
+    loop.step()  # bonding step (not timed): bond constants, the recorder's bonds, dt check
+    ctrls, hooks, rec, info = loop.ctrls, loop.hooks, loop.rec, loop.info
     rd = hooks[0]
     legacy_rd = hk.RotationalDamping(O, info["particle_ids"], rd.gamma, every=10)
     n = len(info["particle_ids"])
-    tmp = tempfile.TemporaryDirectory()
-    rec = Recorder(O, Path(tmp.name), {k: tuple(v) for k, v in info["walls"].items()},
-                   info["particle_ids"], np.array(info["tags"]))
-    rec.open(None)
-    rec.init_bonds()
     nb = len(rec.bonds)
     print(f"[bench] {n} particles, {nb} bonds, dt {O.dt:.4g}, rot. damping every {rd.every} "
           f"steps (legacy 10), {a.threads} thread(s)", flush=True)
     guards = spec["guards"]
+    ev_every = loop.ev_every
 
     in_step = [0.0]  # seconds inside O.step() of the current round (the rest is ours)
     clock = time.perf_counter
@@ -130,33 +122,44 @@ def main(argv=None) -> int:
     ALL = ("ctrl", "hooks", "watch", "record")
 
     def ours(steps, scan_every_step=False, triggers=True, parts=ALL, before=False, api=False):
+        """The runner's step loop (parts = ALL), with the recorder switched to one of its
+        paths; parts = one of ALL: only that part of the runner's work on top of O.step()
+        (attribution, not the runner)."""
         rec.triggers = triggers
         fast_getters, raw = (rec._is_real, rec._coh_broken), rec._raw
         if api or before:  # the recorder's API path (its fallback when raw reads are refused)
             rec._raw = None
         if before:  # the recorder of commit fcf6eeb: attrgetter reads
             rec._is_real, rec._coh_broken = attrgetter("isReal"), attrgetter("cohesionBroken")
-        for c in ctrls:  # (for parts without "ctrl": the round's constant wall velocities)
-            c.apply(O, O.iter)
-        for _ in range(steps):
-            step = O.iter
-            if "ctrl" in parts:
-                for c in ctrls:
-                    c.apply(O, step)
-            if "hooks" in parts:
-                for h in hooks:
-                    h.apply(O, step)
-            t = clock()
-            O.step()
-            in_step[0] += clock() - t
-            step = O.iter
-            if "watch" in parts:
+        if parts == ALL:
+            loop.ev_every = 1 if scan_every_step else ev_every
+            loop.in_step = 0.0
+            for _ in range(steps):
                 if before:  # ... and the walls' contacts counted after every step
                     rec._last_total = -1
-                rec.watch(step, 1 if scan_every_step else 50)
-            if "record" in parts and step % 50 == 0:
-                rec.record(step)
-                check_guards(rec, info, guards, step)
+                loop.step()
+            in_step[0] += loop.in_step
+            loop.ev_every = ev_every
+        else:
+            for c in ctrls:  # the round's constant wall velocities
+                c.apply(O, O.iter)
+            for _ in range(steps):
+                step = O.iter
+                if "ctrl" in parts:
+                    for c in ctrls:
+                        c.apply(O, step)
+                if "hooks" in parts:
+                    for h in hooks:
+                        h.apply(O, step)
+                t = clock()
+                O.step()
+                in_step[0] += clock() - t
+                step = O.iter
+                if "watch" in parts:
+                    rec.watch(step, 50)
+                if "record" in parts and step % 50 == 0:
+                    rec.record(step)
+                    check_guards(rec, info, guards, step)
         rec._is_real, rec._coh_broken = fast_getters
         if raw is not None and rec._raw is None:
             # bonds the API path dropped must leave the raw reader too: bind it afresh
