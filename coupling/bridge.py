@@ -9,9 +9,11 @@ fluid steps dt and one YADE step k dt (k = 1: the same dt on both sides):
 1. bulk read of the band's state, ``Subdomain().getStateValuesFromIds(ids)`` (pos, vel, ...),
    unpacked into a preallocated float64 buffer by ``struct.pack_into`` (2.3x cheaper than
    numpy's list conversion, measured);
-2. k fluid sub-steps, each: numba neighbour update, SPH passes of ``sph_plugin.equations``,
-   the fluid-solid forces (accumulated), fluid leapfrog; with k > 1 the band bodies move
-   kinematically between sub-steps (x += dt v, v held at the value read);
+2. k fluid sub-steps, each: the force evaluation of the stand-alone solver
+   (``sph_plugin.stepper.evaluate``: neighbour update and SPH passes, on the fluid, boundary
+   and band rows), then the fluid-solid forces added to it (accumulated), fluid leapfrog; with
+   k > 1 the band bodies move kinematically between sub-steps (x += dt v, v held at the value
+   read);
 3. hand-back: ``O.forces.setPermF(id, F_mean)`` for every band body (cached bound method), the
    fluid-solid force averaged over the k sub-steps, so that NewtonIntegrator applies it in the
    next ``O.step()``;
@@ -68,7 +70,9 @@ import numpy as np
 
 from sph_plugin import equations as eq
 from sph_plugin import kernels
+from sph_plugin import stepper as sp
 from sph_plugin.config import SPHConfig
+from sph_plugin.integrator import make_params
 from sph_plugin.neighbours import bin_particles, cell_coords, grid_and_list
 from sph_plugin.state import FLUID, VIRTUAL, ParticleState
 from sph_plugin.timestep import estimate_dt
@@ -421,17 +425,19 @@ class CouplingBridge:
         self.kid = kernels.kernel_id(cfg.kernel)
         self.support, skin, self.grid, self.nlist = grid_and_list(
             dom, self.kid, cfg.h, cfg.skin_fraction, cap)
-        self.w0 = kernels.sigma(self.kid, dim) / cfg.h**dim * kernels.shape(self.kid, dim, 0.0)
-        self.b = cfg.tait_b
-        self.visc_id = eq.VISCOSITY_IDS[cfg.viscosity]
+        #: scalars of the force evaluation, the same as the stand-alone solver's
+        self.params = make_params(cfg, dim, self.support, skin)
+        self.w0 = self.params.w0
+        self.b = self.params.b
+        self.visc_id = self.params.visc_id
         self.body = np.zeros(3)
         if cfg.body_force:
             self.body[:dim] = cfg.body_force
         self.lo = np.asarray(dom.lo, dtype=float)
-        self.box = np.asarray(dom.hi, dtype=float) - self.lo
+        self.hi = np.asarray(dom.hi, dtype=float)
+        self.box = self.hi - self.lo
         self.periodic = np.asarray(dom.periodic, dtype=np.int8)
-        self._extrapolate = cfg.boundary_pressure == "extrapolated"
-        self._noslip = cfg.boundary_velocity == "noslip"
+        self._bounded = (1 - self.periodic).astype(np.int8)
         self._summation = cfg.density == "summation"
         s = self.state
         self.volume = s.m / np.where(s.kind == FLUID, s.rho, cfg.rho0)
@@ -443,6 +449,9 @@ class CouplingBridge:
         self.tau = np.zeros((cap if self.visc_id in (eq.VISC_STRAIN_RATE, eq.VISC_FULL) else 1,
                              dim, dim))
         self.wall_acc = np.zeros((cap, dim))
+        # the step-start copies of the stand-alone midpoint scheme, unused by the leapfrog here
+        self._no_rows2 = np.zeros((0, dim))
+        self._no_rows1 = np.zeros(0)
         self.fout = np.zeros((max(nc, 1), 3))
         self.fsum = np.zeros((max(nc, 1), 3))  # sum of fout over the sub-steps [N]
         self.fmean = np.zeros((max(nc, 1), 3))  # force handed back: fsum / k [N]
@@ -516,6 +525,22 @@ class CouplingBridge:
         for k in ("acc", "xdot", "drho", "vvisc", "c", "wall_acc", "volume"):
             self._v[k] = getattr(self, k)[:n]
         self._v["tau"] = self.tau[:n] if self.tau.shape[0] > 1 else self.tau
+        self._pack()
+
+    def _pack(self):
+        """(Re)build the array bundle of ``stepper.evaluate`` over the active rows (after the
+        band changed or the neighbour rows grew)."""
+        a, nl, g = self._v, self.nlist, self.grid
+        self.arrays = sp.Arrays(
+            x=a["x"], v=a["v"], rho=a["rho"], m=a["m"], mu=a["mu"], kind=a["kind"], p=a["p"],
+            acc=a["acc"], xdot=a["xdot"], drho=a["drho"], vvisc=a["vvisc"], c=a["c"],
+            tau=a["tau"], x0=self._no_rows2, v0=self._no_rows2, rho0=self._no_rows1,
+            wall_acc=a["wall_acc"], volume=a["volume"], body=self.body, lo=self.lo, hi=self.hi,
+            box=self.box, periodic=self.periodic, bounded=self._bounded, grid_lo=g.lo,
+            inv_cell=g.inv_cell, ncell=g.ncell, cell_of=nl.cell_of, cell_start=nl.cell_start,
+            order=nl.order, cand=nl.cand, ncand=nl.ncand, x_ref=nl.x_ref, nbr=nl.nbr,
+            ndx=nl.ndx, nw=nl.nw, nf=nl.nf, nn=nl.nn[: self.n_active], counters=nl.counters,
+        )
 
     # ------------------------------------------------------------------ band
     def refresh_band(self) -> None:
@@ -571,7 +596,7 @@ class CouplingBridge:
             s.rho[r0:r0 + self.m_band] = self.cfg.rho0
             s.m[r0:r0 + self.m_band] = self.cfg.rho0 * self.virtual_volume
             self.volume[r0:r0 + self.m_band] = self.virtual_volume
-            self.nlist._built = False  # new rows: force a cell rebuild
+            self.nlist.invalidate()  # new rows: force a cell rebuild
         self._set_views(self.m_band)
 
     # ------------------------------------------------------------------ one coupled step
@@ -597,32 +622,19 @@ class CouplingBridge:
 
     def rates(self) -> None:
         """SPH rates of the current arrays (band as last read or drifted) and the band forces
-        ``fout`` [N]."""
+        ``fout`` [N]: the stand-alone solver's force evaluation (``stepper.evaluate``) over the
+        active rows, then the fluid-solid coupling forces on top of it (SPH-type: the SPH force
+        on the virtual rows is the force on the bodies; DEM-type: the contact forces are added
+        to the fluid ``acc``)."""
         t1 = time.perf_counter()
         mb = self.m_band
-        a, cfg, nl = self._v, self.cfg, self.nlist
-        nl.update(a["x"])
-        if self._summation:
-            eq.summation_density(a["kind"], a["m"], nl.nbr, nl.nw, nl.nn, self.w0, a["rho"])
-        eq.tait_eos(a["kind"], a["rho"], cfg.rho0, self.b, cfg.gamma, cfg.c0,
-                    cfg.background_pressure, self._extrapolate, a["p"], a["c"])
-        eq.boundary_fields(
-            a["kind"], a["v"], a["wall_acc"], a["rho"], a["p"], a["c"], a["m"], a["volume"],
-            nl.nbr, nl.ndx, nl.nw, nl.nn, self.body, self._extrapolate, self._noslip, cfg.rho0,
-            self.b, cfg.gamma, cfg.c0, cfg.background_pressure, a["vvisc"],
-        )
-        if self.visc_id == eq.VISC_STRAIN_RATE:
-            eq.viscous_stress_over_rho2(a["kind"], a["vvisc"], a["rho"], a["m"], a["mu"], nl.nbr,
-                                        nl.ndx, nl.nf, nl.nn, a["tau"])
-        elif self.visc_id == eq.VISC_FULL:
-            eq.transposed_gradient_over_rho2(a["kind"], a["vvisc"], a["rho"], a["m"], a["mu"],
-                                             nl.nbr, nl.ndx, nl.nf, nl.nn, a["tau"])
-        eq.rates(
-            a["kind"], a["v"], a["vvisc"], a["rho"], a["p"], a["c"], a["m"], a["mu"], a["tau"],
-            nl.nbr, nl.ndx, nl.nf, nl.nw, nl.nn, self.visc_id, cfg.av_alpha, cfg.av_beta, cfg.h,
-            cfg.xsph_eps, cfg.lj_d, cfg.lj_r0, self.body, not self._summation,
-            not self._extrapolate, a["acc"], a["drho"], a["xdot"],
-        )
+        while True:
+            status = sp.evaluate(self.arrays, self.params)
+            if status == sp.OK:
+                break
+            self.nlist.grow(status)
+            self._pack()
+        a = self._v
         if self.coupling == "sph":
             _sph_band_forces(a["m"], a["acc"], self.n_own, mb, self.depth, self.fout)
         else:

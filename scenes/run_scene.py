@@ -326,6 +326,8 @@ def main(argv=None) -> int:
     work = out / "work"
     for name in ("timeseries.csv", "events.csv"):
         os.replace(work / name, out / name)
+    shutil.rmtree(out / "snapshots", ignore_errors=True)
+    os.replace(work / "snapshots", out / "snapshots")
     if not math.isfinite(result["wall_s"]):
         return 1
     write_json(meta_path, {**base, **result, "exit_code": 0})

@@ -22,11 +22,37 @@ import numpy as np
 from . import equations as eq
 from . import guards as gd
 from . import kernels
+from . import neighbours as nbs
 from . import stepper as sp
 from .config import SPHConfig
 from .neighbours import grid_and_list
 from .state import FLUID, ParticleState
-from .timestep import CRITERIA, estimate_dt
+from .timestep import CRITERIA, estimate_dt, select_dt
+
+
+def make_params(cfg: SPHConfig, dim: int, support: float, skin: float) -> sp.Params:
+    """The scalars of ``stepper.evaluate`` / ``run_steps`` for config ``cfg`` in ``dim``
+    dimensions, kernel support [m] and Verlet skin [m] (from ``grid_and_list``). Shared by the
+    solver and the coupling bridge so both evaluate with the same numbers (and the same numba
+    types, hence the same compiled code)."""
+    kid = kernels.kernel_id(cfg.kernel)
+    sigma_d = kernels.sigma(kid, dim)
+    tc, g = cfg.timestep, cfg.guards
+    return sp.Params(
+        kid=kid, h=float(cfg.h), sigma_d=float(sigma_d),
+        w0=float(sigma_d / cfg.h**dim * kernels.shape(kid, dim, 0.0)),
+        support=float(support), skin=float(skin),
+        rho0=float(cfg.rho0), b=float(cfg.tait_b), gamma=float(cfg.gamma), c0=float(cfg.c0),
+        p_back=float(cfg.background_pressure), summation=cfg.density == "summation",
+        extrapolate=cfg.boundary_pressure == "extrapolated",
+        noslip=cfg.boundary_velocity == "noslip", visc_id=eq.VISCOSITY_IDS[cfg.viscosity],
+        av_alpha=float(cfg.av_alpha), av_beta=float(cfg.av_beta),
+        xsph_eps=float(cfg.xsph_eps), lj_d=float(cfg.lj_d), lj_r0=float(cfg.lj_r0),
+        cfl=float(tc.cfl), viscous=float(tc.viscous), force=float(tc.force),
+        factor=float(tc.factor), dt_max=float(tc.dt_max),
+        band=float(g.density_band), p_neg=float(g.negative_pressure_tol * cfg.rho0 * cfg.c0**2),
+        max_neg_frac=float(g.max_negative_fraction), margin=float(g.domain_margin * cfg.h),
+    )
 
 
 @dataclass(frozen=True)
@@ -64,9 +90,10 @@ class Solver:
         self.kid = kernels.kernel_id(cfg.kernel)
         self.support, skin, self.grid, self.nlist = grid_and_list(
             dom, self.kid, cfg.h, cfg.skin_fraction, n)
-        self.w0 = kernels.sigma(self.kid, dim) / cfg.h**dim * kernels.shape(self.kid, dim, 0.0)
-        self.b = cfg.tait_b
-        self.visc_id = eq.VISCOSITY_IDS[cfg.viscosity]
+        self.params = make_params(cfg, dim, self.support, skin)
+        self.w0 = self.params.w0
+        self.b = self.params.b
+        self.visc_id = self.params.visc_id
         self.body = np.zeros(3)
         if cfg.body_force:
             self.body[:dim] = cfg.body_force
@@ -90,27 +117,13 @@ class Solver:
         self.volume = state.m / np.where(state.kind == FLUID, state.rho, cfg.rho0)
         #: acceleration of boundary/virtual particles [m/s^2] used by the pressure extrapolation
         self.wall_acc = np.zeros((n, dim))
-        self.counters = np.zeros(4, dtype=np.int64)
+        #: neighbour-list counters (builds, updates, pairs, ...; ``neighbours.N_BUILDS`` etc.)
+        self.counters = self.nlist.counters
         self.time = 0.0
         self.step_count = 0
         self.last_dt = math.nan  # last step taken [s]
         self.controller_dt = math.nan  # last step the controller chose, before the t_end cut [s]
         self.last_criterion = ""
-        tc, g = cfg.timestep, cfg.guards
-        self.params = sp.Params(
-            kid=self.kid, h=float(cfg.h), sigma_d=float(kernels.sigma(self.kid, dim)),
-            w0=float(self.w0), support=float(self.support), skin=float(skin),
-            rho0=float(cfg.rho0), b=float(self.b), gamma=float(cfg.gamma), c0=float(cfg.c0),
-            p_back=float(cfg.background_pressure), summation=cfg.density == "summation",
-            extrapolate=cfg.boundary_pressure == "extrapolated",
-            noslip=cfg.boundary_velocity == "noslip", visc_id=self.visc_id,
-            av_alpha=float(cfg.av_alpha), av_beta=float(cfg.av_beta),
-            xsph_eps=float(cfg.xsph_eps), lj_d=float(cfg.lj_d), lj_r0=float(cfg.lj_r0),
-            cfl=float(tc.cfl), viscous=float(tc.viscous), force=float(tc.force),
-            factor=float(tc.factor), dt_max=float(tc.dt_max),
-            band=float(g.density_band), p_neg=float(g.negative_pressure_tol * cfg.rho0 * cfg.c0**2),
-            max_neg_frac=float(g.max_negative_fraction), margin=float(g.domain_margin * cfg.h),
-        )
         self._pack()
         sp._wrap_periodic(state.x, self.lo, self.box, self.periodic_i8)
 
@@ -129,23 +142,18 @@ class Solver:
         )
 
     def _grow(self, status: int) -> None:
-        largest = int(self.counters[sp.LARGEST])
-        width = int(largest * 1.25) + 4  # headroom so compression does not regrow soon
-        if status == sp.GROW_CANDIDATES:
-            self.nlist.cand = np.zeros((self.state.n, width), dtype=np.int32)
-        else:
-            self.nlist._allocate(width)
+        self.nlist.grow(status)
         self._pack()
 
     @property
     def pair_evaluations(self) -> int:
         """Ordered neighbour pairs processed by all force evaluations so far."""
-        return int(self.counters[sp.N_PAIRS])
+        return int(self.counters[nbs.N_PAIRS])
 
     @property
     def neighbour_builds(self) -> int:
         """Number of cell-scan (Verlet candidate) rebuilds so far."""
-        return int(self.counters[sp.N_BUILDS])
+        return int(self.counters[nbs.N_BUILDS])
 
     # ------------------------------------------------------------------ evaluation
     def evaluate(self) -> None:
@@ -191,8 +199,8 @@ class Solver:
         """Step [s] and limiting criterion for the current rates (call after evaluate())."""
         s, p = self.state, self.params
         cmax, vmax, numax, amax = sp.step_extremes(s.kind, s.v, self.c, s.rho, s.mu, self.acc)
-        dt, code = sp.choose_dt(p.h, cmax, vmax, numax, amax, p.cfl, p.viscous, p.force,
-                                p.factor, p.dt_max)
+        dt, code = select_dt(p.h, cmax, vmax, numax, amax, p.cfl, p.viscous, p.force,
+                             p.factor, p.dt_max)
         return dt, CRITERIA[code]
 
     def _advance(self, t_end: float, max_steps: int) -> int:

@@ -6,7 +6,9 @@ because it is memory bound and cheap). Every particle then scans its own and the
 a cheap pass keeps the candidates inside the support and caches, per pair, the separation
 x_i - x_j (minimum image in periodic directions), W_ij and F_ij = (1/r) dW/dr, so the two or
 three physics passes per evaluation do not repeat the distance and kernel work. The cell scan
-is redone only when a particle has moved more than half the skin.
+is redone only when a particle has moved more than half the skin. That update (rebuild test,
+cell scan, refresh) is the numba function ``update_rows``, called by ``NeighbourList.update``
+and as the first pass of every force evaluation (``stepper.evaluate``).
 
 Layout is "gather": row i holds the neighbours j of i and each pair appears in both rows, so
 every physics pass runs in ``prange`` without write conflicts (a half pair list would need
@@ -22,6 +24,16 @@ import numba as nb
 import numpy as np
 
 from . import kernels
+
+#: statuses of ``update_rows``: the rows are current, or a candidate / neighbour row would be
+#: longer than its array (nothing usable was written; enlarge and call again)
+OK, GROW_CANDIDATES, GROW_NEIGHBOURS = 0, 1, 2
+#: indices into the int64 ``counters`` array of a NeighbourList: candidate rebuilds, updates,
+#: ordered pairs listed (summed over updates), the row width the last overflow needed, and 1
+#: while the candidates must be rebuilt regardless of displacement (new list, enlarged
+#: candidate rows, rows added)
+N_BUILDS, N_UPDATES, N_PAIRS, LARGEST, STALE = 0, 1, 2, 3, 4
+N_COUNTERS = 5
 
 
 class CellGrid:
@@ -288,14 +300,6 @@ def max_displacement(x, x_ref, periodic, box) -> float:
     return math.sqrt(worst)
 
 
-@nb.njit(parallel=True, cache=True)
-def _copy_rows(src, dst):
-    n, dim = src.shape
-    for i in nb.prange(n):
-        for d in range(dim):
-            dst[i, d] = src[i, d]
-
-
 @nb.njit(cache=True)
 def count_pairs(nn) -> int:
     """Number of ordered neighbour pairs (i, j) in the list (each unordered pair counts twice)."""
@@ -305,17 +309,60 @@ def count_pairs(nn) -> int:
     return s
 
 
+@nb.njit(cache=True)
+def update_rows(x, lo, inv_cell, ncell, periodic, box, kid, h, sigma_d, radius, skin, cell_of,
+                cell_start, order, cand, ncand, x_ref, nbr, ndx, nw, nf, nn, counters):
+    """Make the neighbour rows current for positions x [m]: the neighbour update of every force
+    evaluation.
+
+    The Verlet candidates within ``radius`` [m] (support + skin) are rebuilt from the cells when
+    ``counters[STALE]`` is set, when ``skin`` [m] is 0, or when a particle has moved more than
+    skin/2 since the last build (then no pair can have entered the support unseen); otherwise the
+    stored candidates are reused. Then the kernel-support rows are refreshed from the
+    candidates. Returns OK, or GROW_CANDIDATES / GROW_NEIGHBOURS with the needed width in
+    ``counters[LARGEST]`` when a row does not fit (the caller enlarges that array and calls
+    again; the result is the same as if it had fitted). No allocation.
+    """
+    counters[N_UPDATES] += 1
+    rebuild = counters[STALE] != 0 or skin <= 0.0
+    if not rebuild:
+        rebuild = 2.0 * max_displacement(x, x_ref, periodic, box) > skin
+    if rebuild:
+        bin_particles(x, lo, inv_cell, ncell, periodic, cell_of, cell_start, order)
+        largest = build_candidates(x, cell_of, cell_start, order, ncell, periodic, box, radius,
+                                   cand, ncand)
+        if largest > cand.shape[1]:
+            counters[LARGEST] = largest
+            counters[STALE] = 1
+            return GROW_CANDIDATES
+        n, dim = x.shape
+        for i in range(n):
+            for d in range(dim):
+                x_ref[i, d] = x[i, d]
+        counters[STALE] = 0
+        counters[N_BUILDS] += 1
+    largest = refresh_neighbours(x, cand, ncand, periodic, box, kid, h, sigma_d, nbr, ndx, nw,
+                                 nf, nn)
+    if largest > nbr.shape[1]:
+        counters[LARGEST] = largest
+        return GROW_NEIGHBOURS
+    counters[N_PAIRS] += count_pairs(nn[: x.shape[0]])
+    return OK
+
+
 class NeighbourList:
     """Preallocated cell list, Verlet candidate list and kernel-support neighbour list.
 
     ``update(x)`` rebuilds the candidates (cell scan, radius = support + skin) only when some
     particle has moved more than skin/2 since the last build, and otherwise just refreshes the
     neighbour rows from the candidates; the result is identical to a full rebuild. Arrays are
-    allocated once and enlarged only when a row outgrows them (not in a steady run).
+    allocated once and enlarged only when a row outgrows them (not in a steady run). The solver
+    and the coupling bridge hand these arrays to ``update_rows`` inside their numba force
+    evaluation (``stepper.evaluate``) and call ``grow`` when it asks for wider rows.
 
     Args:
         grid: CellGrid whose cells are at least support + skin wide.
-        n: number of particles; kernel, h [m]: the kernel and smoothing length.
+        n: number of particles (rows); kernel, h [m]: the kernel and smoothing length.
         skin: Verlet skin [m]; 0 rebuilds the candidates at every update.
     """
 
@@ -338,10 +385,9 @@ class NeighbourList:
         self.x_ref = np.zeros((n, dim))
         self.cand = np.zeros((n, 8), dtype=np.int32)
         self._allocate(8)
-        self.largest = 0
-        self.builds = 0  # number of candidate (cell-scan) rebuilds
-        self.updates = 0
-        self._built = False
+        #: builds, updates, pairs, largest row, stale flag (indices N_BUILDS ... STALE)
+        self.counters = np.zeros(N_COUNTERS, dtype=np.int64)
+        self.counters[STALE] = 1
 
     def _allocate(self, width: int):
         n, dim = self.n, self.grid.dim
@@ -354,37 +400,45 @@ class NeighbourList:
     def width(self) -> int:
         return self.nbr.shape[1]
 
-    def _build_candidates(self, x):
-        g = self.grid
-        bin_particles(x, g.lo, g.inv_cell, g.ncell, g.periodic_i8, self.cell_of, self.cell_start,
-                      self.order)
-        radius = self.support + self.skin
-        while True:
-            largest = build_candidates(x, self.cell_of, self.cell_start, self.order, g.ncell,
-                                       g.periodic_i8, g.box, radius, self.cand, self.ncand)
-            if largest <= self.cand.shape[1]:
-                break
-            self.cand = np.zeros((self.n, int(largest * 1.25) + 4), dtype=np.int32)
-        _copy_rows(x, self.x_ref)
-        self.builds += 1
-        self._built = True
+    @property
+    def builds(self) -> int:
+        """Number of candidate (cell-scan) rebuilds so far."""
+        return int(self.counters[N_BUILDS])
+
+    @property
+    def updates(self) -> int:
+        """Number of updates so far (an update repeated after enlarging the rows counts twice)."""
+        return int(self.counters[N_UPDATES])
+
+    def invalidate(self) -> None:
+        """Rebuild the candidates at the next update (rows were added or their particles
+        replaced, so the displacement test against ``x_ref`` does not apply)."""
+        self.counters[STALE] = 1
+
+    def grow(self, status: int) -> None:
+        """Enlarge the rows ``update_rows`` reported too short (status GROW_CANDIDATES or
+        GROW_NEIGHBOURS) to 1.25 x the needed width + 4, headroom so that compression does not
+        force another reallocation soon. The caller re-packs any bundle holding the arrays."""
+        width = int(self.counters[LARGEST] * 1.25) + 4
+        if status == GROW_CANDIDATES:
+            self.cand = np.zeros((self.n, width), dtype=np.int32)
+        elif status == GROW_NEIGHBOURS:
+            self._allocate(width)
+        else:
+            raise ValueError(f"not a grow status: {status}")
 
     def update(self, x: np.ndarray) -> None:
         """Make the neighbour rows current for positions x [m], shape (N, d)."""
         g = self.grid
-        self.updates += 1
-        if (not self._built or self.skin <= 0.0
-                or 2.0 * max_displacement(x, self.x_ref, g.periodic_i8, g.box) > self.skin):
-            self._build_candidates(x)
         while True:
-            self.largest = refresh_neighbours(
-                x, self.cand, self.ncand, g.periodic_i8, g.box, self.kid, self.h, self.sigma_d,
-                self.nbr, self.ndx, self.nw, self.nf, self.nn,
-            )
-            if self.largest <= self.width:
+            status = update_rows(x, g.lo, g.inv_cell, g.ncell, g.periodic_i8, g.box, self.kid,
+                                 self.h, self.sigma_d, self.support + self.skin, self.skin,
+                                 self.cell_of, self.cell_start, self.order, self.cand,
+                                 self.ncand, self.x_ref, self.nbr, self.ndx, self.nw, self.nf,
+                                 self.nn, self.counters)
+            if status == OK:
                 return
-            # grow with headroom so compression does not force another reallocation soon
-            self._allocate(int(self.largest * 1.25) + 4)
+            self.grow(status)
 
     def n_pairs(self) -> int:
         """Ordered neighbour pairs currently stored (each unordered pair counts twice)."""
@@ -393,7 +447,7 @@ class NeighbourList:
     def nbytes(self) -> int:
         """Memory held by the list and cell arrays [bytes]."""
         arrays = (self.cell_of, self.cell_start, self.order, self.ncand, self.nn, self.x_ref,
-                  self.cand, self.nbr, self.ndx, self.nw, self.nf)
+                  self.cand, self.nbr, self.ndx, self.nw, self.nf, self.counters)
         return sum(a.nbytes for a in arrays)
 
 

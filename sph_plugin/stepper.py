@@ -1,14 +1,22 @@
-"""The time-step loop in numba: neighbour update, force evaluation, dt choice, integration, guards.
+"""The force evaluation and the time-step loop in numba: neighbour update, SPH passes, dt
+choice, integration, guards.
+
+``evaluate`` is the one force evaluation of the package: the neighbour update and then the SPH
+passes (``sph_passes``) in their fixed order. The stand-alone solver (``run_steps`` and
+``integrator.Solver.evaluate``), the SPH-DEM bridge (``coupling.bridge.CouplingBridge.rates``,
+which adds its fluid-solid forces to ``acc`` after it) and the benchmarks all call it, so the
+order exists once.
 
 ``run_steps`` advances many steps in one call so Python is entered only once per output chunk
 (the per-call cost of handing ~40 arrays to numba is then paid once, not twice per step, and no
 memory is allocated inside the loop). The arrays and scalars travel as two namedtuples,
-``Arrays`` and ``Params``, built by :class:`sph_plugin.integrator.Solver`.
+``Arrays`` and ``Params``, built by :class:`sph_plugin.integrator.Solver` (and by the bridge,
+over its active rows).
 
 Status codes returned: ``OK``; ``GROW_CANDIDATES`` / ``GROW_NEIGHBOURS`` (a neighbour row is
 too short: the state has been restored to the start of the step, the caller enlarges the arrays
-and calls again); ``GUARD + cause`` (a guard fired at the end of a step; the state is that of the
-failed step).
+(``NeighbourList.grow``) and calls again); ``GUARD + cause`` (a guard fired at the end of a
+step; the state is that of the failed step).
 """
 
 from __future__ import annotations
@@ -21,15 +29,11 @@ import numba as nb
 from . import equations as eq
 from . import guards as gd
 from . import neighbours as nbs
+from .neighbours import GROW_CANDIDATES, GROW_NEIGHBOURS, OK  # noqa: F401 (statuses here too)
 from .state import FLUID
+from .timestep import CFL, select_dt
 
-OK = 0
-GROW_CANDIDATES = 1
-GROW_NEIGHBOURS = 2
 GUARD = 10
-
-#: criterion codes of ``choose_dt`` (same order as ``timestep.CRITERIA``)
-CFL, VISCOUS, FORCE, DT_MAX = 0, 1, 2, 3
 
 Params = namedtuple(
     "Params",
@@ -55,46 +59,34 @@ Arrays = namedtuple(
     ],
 )
 
-# counters[...] indices
-N_BUILDS, N_UPDATES, N_PAIRS, LARGEST = 0, 1, 2, 3
-
 
 @nb.njit(cache=True)
 def update_neighbours(a, p):
-    """Verlet candidates (rebuilt when a particle moved > skin/2) and kernel-support rows."""
-    a.counters[N_UPDATES] += 1
-    rebuild = a.counters[N_BUILDS] == 0 or p.skin <= 0.0
-    if not rebuild:
-        rebuild = 2.0 * nbs.max_displacement(a.x, a.x_ref, a.periodic, a.box) > p.skin
-    if rebuild:
-        nbs.bin_particles(a.x, a.grid_lo, a.inv_cell, a.ncell, a.periodic, a.cell_of,
-                          a.cell_start, a.order)
-        largest = nbs.build_candidates(a.x, a.cell_of, a.cell_start, a.order, a.ncell,
-                                       a.periodic, a.box, p.support + p.skin, a.cand, a.ncand)
-        if largest > a.cand.shape[1]:
-            a.counters[LARGEST] = largest
-            a.counters[N_BUILDS] = 0  # force a rebuild after growing
-            return GROW_CANDIDATES
-        n, dim = a.x.shape
-        for i in range(n):
-            for d in range(dim):
-                a.x_ref[i, d] = a.x[i, d]
-        a.counters[N_BUILDS] += 1
-    largest = nbs.refresh_neighbours(a.x, a.cand, a.ncand, a.periodic, a.box, p.kid, p.h,
-                                     p.sigma_d, a.nbr, a.ndx, a.nw, a.nf, a.nn)
-    if largest > a.nbr.shape[1]:
-        a.counters[LARGEST] = largest
-        return GROW_NEIGHBOURS
-    a.counters[N_PAIRS] += nbs.count_pairs(a.nn)
-    return OK
+    """Verlet candidates (rebuilt when a particle moved > skin/2) and kernel-support rows
+    (``neighbours.update_rows``; counters in ``a.counters``). Returns a status."""
+    return nbs.update_rows(a.x, a.grid_lo, a.inv_cell, a.ncell, a.periodic, a.box, p.kid, p.h,
+                           p.sigma_d, p.support + p.skin, p.skin, a.cell_of, a.cell_start,
+                           a.order, a.cand, a.ncand, a.x_ref, a.nbr, a.ndx, a.nw, a.nf, a.nn,
+                           a.counters)
 
 
 @nb.njit(cache=True)
-def evaluate(a, p):
-    """Rates of the current state into acc, drho, xdot (and p, c, vvisc, tau). Returns status."""
-    st = update_neighbours(a, p)
-    if st != OK:
-        return st
+def sph_passes(a, p):
+    """The SPH passes of one force evaluation, on current neighbour rows, in their order:
+
+    1. summation density of the fluid (eq. 5-12), if ``p.summation``;
+    2. Tait pressure and sound speed (eq. 5-26): of the fluid when the boundary pressure is
+       extrapolated, of every particle otherwise;
+    3. boundary fields: extrapolated pressure/density/mass of boundary and virtual particles and
+       the velocity they show to the viscous terms (pair pass);
+    4. viscous stress over rho^2 (strain-rate form) or the transposed-gradient term (full
+       form), if that viscosity is selected (pair pass);
+    5. momentum, continuity and XSPH rates into ``acc`` [m/s^2], ``drho`` [kg/m^3/s] and
+       ``xdot`` [m/s] (pair pass; body force on fluid only).
+
+    Each pass needs the fields of the one before (3 the pressures of 2, 4-5 the velocities
+    of 3), so the order is physics, not style.
+    """
     if p.summation:
         eq.summation_density(a.kind, a.m, a.nbr, a.nw, a.nn, p.w0, a.rho)
     eq.tait_eos(a.kind, a.rho, p.rho0, p.b, p.gamma, p.c0, p.p_back, p.extrapolate, a.p, a.c)
@@ -110,6 +102,17 @@ def evaluate(a, p):
     eq.rates(a.kind, a.v, a.vvisc, a.rho, a.p, a.c, a.m, a.mu, a.tau, a.nbr, a.ndx, a.nf, a.nw,
              a.nn, p.visc_id, p.av_alpha, p.av_beta, p.h, p.xsph_eps, p.lj_d, p.lj_r0, a.body,
              not p.summation, not p.extrapolate, a.acc, a.drho, a.xdot)
+
+
+@nb.njit(cache=True)
+def evaluate(a, p):
+    """Rates of the current state into acc, drho, xdot (and p, c, vvisc, tau; rho, m of
+    non-fluid particles when extrapolated): neighbour update, then ``sph_passes``. Returns a
+    status; on GROW_* no pass has run (enlarge the rows and call again)."""
+    st = update_neighbours(a, p)
+    if st != OK:
+        return st
+    sph_passes(a, p)
     return OK
 
 
@@ -143,29 +146,6 @@ def step_extremes(kind, v, c, rho, mu, acc):
 
 
 @nb.njit(cache=True)
-def choose_dt(h, cmax, vmax, numax, amax, cfl, viscous, force, factor, dt_max):
-    """Numba twin of ``timestep.choose_dt``: (dt [s], criterion code)."""
-    best = math.inf
-    crit = CFL
-    if cmax + vmax > 0.0:
-        best = cfl * h / (cmax + vmax)
-    if numax > 0.0:
-        d = viscous * h * h / numax
-        if d < best:
-            best = d
-            crit = VISCOUS
-    if amax > 0.0:
-        d = force * math.sqrt(h / amax)
-        if d < best:
-            best = d
-            crit = FORCE
-    best *= factor
-    if dt_max < best:
-        return dt_max, DT_MAX
-    return best, crit
-
-
-@nb.njit(cache=True)
 def _restore(a):
     n, dim = a.x.shape
     for i in range(n):
@@ -196,7 +176,7 @@ def run_steps(a, p, t, t_end, max_steps):
         if st != OK:
             return st, steps, t, dt, dt_ctrl, crit, -1, 0.0
         cmax, vmax, numax, amax = step_extremes(a.kind, a.v, a.c, a.rho, a.mu, a.acc)
-        dt, crit = choose_dt(p.h, cmax, vmax, numax, amax, p.cfl, p.viscous, p.force,
+        dt, crit = select_dt(p.h, cmax, vmax, numax, amax, p.cfl, p.viscous, p.force,
                              p.factor, p.dt_max)
         dt_ctrl = dt
         if t_end - t < dt:

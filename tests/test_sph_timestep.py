@@ -5,9 +5,8 @@ import math
 import pytest
 
 from sph_plugin import SPHRefusedError, TimestepControl
-from sph_plugin import stepper as sp
 from sph_plugin.cases import PoiseuilleCase
-from sph_plugin.timestep import CRITERIA, choose_dt, limits
+from sph_plugin.timestep import CRITERIA, choose_dt, limits, select_dt
 
 
 @pytest.mark.parametrize(
@@ -31,9 +30,9 @@ def test_limiting_criterion_and_value(args, expect):
         "force": 0.25 * math.sqrt(h / a) if a else math.inf,
     }[expect]
     assert dt == pytest.approx(expected)
-    # the numba twin used inside the step loop agrees
-    dt_nb, code = sp.choose_dt(h, c, v, nu, a, ctl.cfl, ctl.viscous, ctl.force, ctl.factor,
-                               ctl.dt_max)
+    # the numba rule the step loop calls (choose_dt wraps it) agrees
+    dt_nb, code = select_dt(h, c, v, nu, a, ctl.cfl, ctl.viscous, ctl.force, ctl.factor,
+                            ctl.dt_max)
     assert dt_nb == pytest.approx(dt) and CRITERIA[code] == name
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 
 import pandas as pd
@@ -34,6 +35,16 @@ def test_smoke_workflow_produces_the_figure(tmp_path):
     out3 = r3.stdout + r3.stderr
     assert r3.returncode == 0 and "results/runs/quick/bonded_compression/c0.01/meta.json" in out3
     assert "results/runs/smoke/" not in out3
+    # the same checkout at another path finds everything up to date too: no tracked param or
+    # shell command holds the checkout's absolute path
+    moved = tmp_path.parent / f"{tmp_path.name}_checkout"
+    shutil.copytree(ROOT, moved, ignore=shutil.ignore_patterns(
+        ".venv", ".git", "results", ".snakemake", ".numba_cache", "__pycache__", ".*_cache"))
+    r4 = subprocess.run([PY, "-m", "snakemake", "-s", str(moved / "Snakefile"), "--cores", "2",
+                         "--config", "preset=smoke", "--directory", str(tmp_path)],
+                        capture_output=True, text=True, timeout=900, env=run_env())
+    assert r4.returncode == 0 and "Nothing to be done" in (r4.stdout + r4.stderr), \
+        (r4.stdout + r4.stderr)[-3000:]
 
 
 def test_per_figure_target_builds_only_what_it_needs(tmp_path):

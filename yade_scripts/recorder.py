@@ -78,7 +78,10 @@ class Recorder:
         self.out = Path(out)
         self.work = self.out / "work"
         self.work.mkdir(parents=True, exist_ok=True)
-        (self.out / "snapshots").mkdir(exist_ok=True)
+        # snapshots are written in work/ and moved into place with the CSVs when the run
+        # completes: a declared output, so Snakemake must not delete an interrupted run's
+        self.snap_dir = self.work / "snapshots"
+        self.snap_dir.mkdir(exist_ok=True)
         self.walls = walls
         self.ids = [int(i) for i in particle_ids]
         self.tags = np.asarray(tags)
@@ -386,7 +389,7 @@ class Recorder:
 
     def snapshot(self, step: int) -> Path:
         st = self.state()
-        path = self.out / "snapshots" / f"snap_{step:09d}.npz"
+        path = self.snap_dir / f"snap_{step:09d}.npz"
         np.savez_compressed(
             path,
             step=step,

@@ -5,7 +5,8 @@ momentum + continuity pass). Options compared on a periodic 2D fluid box (quinti
 
 * ``verlet_list``: candidates within support + skin rebuilt only after moving skin/2 (cost
   amortised, reported separately), then per evaluation a refresh pass caching x_ij, W, F and
-  the physics passes reading the cached rows (what ``sph_plugin`` does);
+  the physics passes reading the cached rows (what ``sph_plugin`` does: the physics passes
+  timed are the solver's own, ``stepper.sph_passes``, with its EOS pass);
 * ``list_no_skin``: the same rows rebuilt from the cells at every evaluation;
 * ``direct_cells``: no list, every physics pass scans the 3^d cells and evaluates the kernel
   itself (implemented here, for this comparison only, for the pressure + Morris + continuity
@@ -37,8 +38,8 @@ from sph_plugin import (  # noqa: E402
     TimestepControl,
     kernels,  # noqa: E402
 )
-from sph_plugin import equations as eq  # noqa: E402
 from sph_plugin import neighbours as nbs  # noqa: E402
+from sph_plugin import stepper as sp  # noqa: E402
 from sph_plugin.boundaries import fluid_block  # noqa: E402
 
 
@@ -126,13 +127,8 @@ def measure(side):
     a, p = s.arrays, s.params
     n = s.state.n
 
-    def physics():
-        eq.boundary_fields(a.kind, a.v, a.wall_acc, a.rho, a.p, a.c, a.m, a.volume, a.nbr, a.ndx,
-                           a.nw, a.nn, a.body, p.extrapolate, p.noslip, p.rho0, p.b, p.gamma,
-                           p.c0, p.p_back, a.vvisc)
-        eq.rates(a.kind, a.v, a.vvisc, a.rho, a.p, a.c, a.m, a.mu, a.tau, a.nbr, a.ndx, a.nf,
-                 a.nw, a.nn, p.visc_id, p.av_alpha, p.av_beta, p.h, p.xsph_eps, p.lj_d,
-                 p.lj_r0, a.body, True, False, a.acc, a.drho, a.xdot)
+    def physics():  # the solver's passes on the current rows (no neighbour update)
+        sp.sph_passes(a, p)
 
     def refresh():
         nbs.refresh_neighbours(a.x, a.cand, a.ncand, a.periodic, a.box, p.kid, p.h, p.sigma_d,

@@ -15,4 +15,4 @@ rule stress_strain:
         mem_mb=1000,
         runtime=5,
     script:
-        "../scripts/stress_strain_table.py"
+        "../scripts/common/stress_strain_table.py"

@@ -1,6 +1,6 @@
 # Stage 5 (issue 4): calibration of the DEM materials -> results/calibration/materials.csv, the
 # table later chapters read (material, property, value, std, n_runs, thesis_value, ...).
-# Include from the Snakefile after simulate.smk:  include: "workflow/rules/calibration.smk"
+
 
 
 localrules:
@@ -28,7 +28,7 @@ rule calibration_viscous:
         mem_mb=1000,
         runtime=5,
     script:
-        "../scripts/calibration_viscous.py"
+        "../scripts/calibration/viscous.py"
 
 
 # Experiment (docs/calibration.md): dashpot length (r1+r2)/2 (thesis text) vs r1+r2 (ESyS source,
@@ -61,7 +61,7 @@ rule calibration_viscous_dashpot:
         mem_mb=1000,
         runtime=5,
     script:
-        "../scripts/calibration_viscous_dashpot.py"
+        "../scripts/calibration/viscous_dashpot.py"
 
 
 # the bonded calibration's runs at this preset: smoke one size and seed; quick/paper three
@@ -89,7 +89,7 @@ rule calibration_bonded:
         mem_mb=1000,
         runtime=5,
     script:
-        "../scripts/calibration_bonded.py"
+        "../scripts/calibration/bonded.py"
 
 
 # Experiment (docs/calibration.md): bending/twisting moments on intact bonds only
@@ -123,7 +123,7 @@ rule calibration_bonded_rolling:
         mem_mb=1000,
         runtime=5,
     script:
-        "../scripts/calibration_bonded_rolling.py"
+        "../scripts/calibration/bonded_rolling.py"
 
 
 # Experiment 2 (docs/calibration.md): moments of every contact limited by material.eta_roll
@@ -156,7 +156,7 @@ rule calibration_bonded_etaroll:
         mem_mb=1000,
         runtime=5,
     script:
-        "../scripts/calibration_bonded_rolling.py"
+        "../scripts/calibration/bonded_rolling.py"
 
 
 rule calibration_table:
@@ -167,7 +167,7 @@ rule calibration_table:
     log:
         "results/calibration/materials.log",
     script:
-        "../scripts/calibration_table.py"
+        "../scripts/calibration/table.py"
 
 
 # Issue 4 item 6: our runner's overhead against bare YADE, 20k bonded particles, 1 and 2 threads,

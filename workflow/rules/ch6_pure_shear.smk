@@ -22,13 +22,14 @@ rule ch6_viscosity_table:
     log:
         "results/tables/viscosity_6_3.log",
     script:
-        "../scripts/ch6_viscosity_table.py"
+        "../scripts/ch6/viscosity_table.py"
 
 
 rule fig_6_6:
     input:
         runs="results/tables/pure_shear_6_3_runs.csv",
         series=PATHS.scene_run_files(CH6, CH6_VARIANTS, "timeseries.csv"),
+        specs=PATHS.scene_run_files(CH6, CH6_VARIANTS, "spec.json"),
     output:
         "results/figures/fig_6_6.png",
     params:
@@ -36,7 +37,7 @@ rule fig_6_6:
     log:
         "results/figures/fig_6_6.log",
     script:
-        "../scripts/ch6_fig_6_6.py"
+        "../scripts/ch6/fig_6_6.py"
 
 
 rule fig_6_7:
@@ -48,7 +49,7 @@ rule fig_6_7:
     log:
         "results/figures/fig_6_7.log",
     script:
-        "../scripts/ch6_fig_6_7.py"
+        "../scripts/ch6/fig_6_7.py"
 
 
 # resolution levels (fluid particles across) of the benchmark, per preset
@@ -74,7 +75,7 @@ rule ch6_coupling_benchmark:
     log:
         "results/benchmarks/coupling.log",
     script:
-        "../scripts/ch6_benchmark.py"
+        "../scripts/ch6/benchmark.py"
 
 
 rule ch6_extremes:
@@ -89,7 +90,7 @@ rule ch6_extremes:
     log:
         "results/benchmarks/coupling_extremes.log",
     script:
-        "../scripts/ch6_extremes.py"
+        "../scripts/ch6/extremes.py"
 
 
 rule ch6_all:

@@ -20,6 +20,30 @@ CH7_FIDELITY = {"c0.1_f0.015": "ch7_structure/c0.1_f0.015",
                 "c0.01_f0.01": "ch7_rotation/c0.01_d10.s1"}
 
 
+def run_inputs(metas, key="metas"):
+    """Input function: the meta.json files ``metas`` (a list, a path or a function of the
+    wildcards) under ``key``, with the spec.json and snapshots directory of each run (the
+    figure scripts read them, so they are declared inputs) under ``<key>_specs`` and
+    ``<key>_snapshots``."""
+    def inputs(wc):
+        m = metas(wc) if callable(metas) else metas
+        m = [m] if isinstance(m, str) else list(m)
+        return {key: m if key == "metas" else m[0],
+                f"{key}_specs": [str(Path(q).with_name("spec.json")) for q in m],
+                f"{key}_snapshots": [str(Path(q).with_name("snapshots")) for q in m]}
+    return inputs
+# figures: structure-type variant shown by Figs 7-6..7-8, cohesion prefix of the rotation
+# variants of Figs 7-20/7-21, scenes of the final-state figures
+CH7_EVOLUTION = {"06": "c0.1_f0.015", "07": "c0.1_f0.01", "08": "c0.15_f0.01"}
+CH7_ROTATION = {"20": "c0.01_", "21": "c0.015_"}
+CH7_STATES = {"09": "ch7_large", "12": "ch7_confining", "14": "ch7_double",
+              "18": "ch7_rotation", "19": "ch7_elastic"}
+# ch7_fidelity variant -> the quick run it is compared with (issue 6 item 5)
+CH7_FIDELITY = {"c0.1_f0.015": "ch7_structure/c0.1_f0.015",
+                "c0.15_f0.01": "ch7_structure/c0.15_f0.01",
+                "c0.01_f0.01": "ch7_rotation/c0.01_d10.s1"}
+
+
 localrules:
     ch7,
     ch7_fidelity,
@@ -56,16 +80,22 @@ rule ch7_fidelity_table:
               for v in CH7_VARIANTS["ch7_fidelity"]],
         quick=[f"results/tables/ch7/{CH7_FIDELITY[v]}/summary.json"
                for v in CH7_VARIANTS["ch7_fidelity"]],
+        fine_specs=PATHS.scene_run_files("ch7_fidelity", CH7_VARIANTS["ch7_fidelity"],
+                                         "spec.json"),
+        quick_specs=[f"{RUN_ROOT}/{CH7_FIDELITY[v]}/spec.json"
+                     for v in CH7_VARIANTS["ch7_fidelity"]],
     output:
         "results/tables/ch7_fidelity.csv",
     log:
         "results/tables/ch7_fidelity.log",
     script:
-        "../scripts/ch7_fidelity.py"
+        "../scripts/ch7/fidelity.py"
 
 
 rule ch7_run_analysis:
     input:
+        spec=PATHS.run_path("spec.json"),
+        snapshots=PATHS.run_path("snapshots"),
         meta=PATHS.run_path("meta.json"),
         events=PATHS.run_path("events.csv"),
         series=PATHS.run_path("timeseries.csv"),
@@ -82,7 +112,7 @@ rule ch7_run_analysis:
         mem_mb=2000,
         runtime=10,
     script:
-        "../scripts/ch7_run_analysis.py"
+        "../scripts/ch7/run_analysis.py"
 
 
 rule ch7_tables:
@@ -97,13 +127,14 @@ rule ch7_tables:
     log:
         "results/tables/ch7_tables.log",
     script:
-        "../scripts/ch7_tables.py"
+        "../scripts/ch7/tables.py"
 
 
 rule fig_7_05:
     # structure types side by side (final states)
     input:
-        metas=PATHS.scene_run_files("ch7_structure", CH7_VARIANTS["ch7_structure"], "meta.json"),
+        unpack(run_inputs(
+            PATHS.scene_run_files("ch7_structure", CH7_VARIANTS["ch7_structure"], "meta.json"))),
     output:
         "results/figures/fig_7_05.png",
     params:
@@ -112,13 +143,14 @@ rule fig_7_05:
     log:
         "results/figures/fig_7_05.log",
     script:
-        "../scripts/ch7_fig_states.py"
+        "../scripts/ch7/fig_states.py"
 
 
 rule fig_7_06_08:
     # evolution of one structure type: 7-6 pinch-and-swell, 7-7 drawn, 7-8 torn
     input:
-        metas=lambda wc: [f"{RUN_ROOT}/ch7_structure/{CH7_EVOLUTION[wc.n]}/meta.json"],
+        unpack(run_inputs(
+            lambda wc: [f"{RUN_ROOT}/ch7_structure/{CH7_EVOLUTION[wc.n]}/meta.json"])),
     output:
         "results/figures/fig_7_{n}.png",
     wildcard_constraints:
@@ -129,13 +161,15 @@ rule fig_7_06_08:
     log:
         "results/figures/fig_7_{n}.log",
     script:
-        "../scripts/ch7_fig_states.py"
+        "../scripts/ch7/fig_states.py"
 
 
 rule fig_7_10:
     input:
-        metas=[f"{RUN_ROOT}/ch7_cohesion/{v}/meta.json" for v in CH7_VARIANTS["ch7_cohesion"]
-               if v.endswith(".s1")],
+        unpack(run_inputs(
+            [f"{RUN_ROOT}/ch7_cohesion/{v}/meta.json"
+                for v in CH7_VARIANTS["ch7_cohesion"]
+                if v.endswith(".s1")])),
     output:
         "results/figures/fig_7_10.png",
     params:
@@ -144,14 +178,15 @@ rule fig_7_10:
     log:
         "results/figures/fig_7_10.log",
     script:
-        "../scripts/ch7_fig_states.py"
+        "../scripts/ch7/fig_states.py"
 
 
 rule fig_7_11:
     input:
+        unpack(run_inputs(
+            f"{RUN_ROOT}/ch7_cohesion/{CH7_VARIANTS['ch7_cohesion'][0]}/meta.json", "example")),
         runs="results/tables/ch7_runs.csv",
         materials="results/calibration/materials.csv",
-        example=f"{RUN_ROOT}/ch7_cohesion/{CH7_VARIANTS['ch7_cohesion'][0]}/meta.json",
     output:
         "results/figures/fig_7_11.png",
     params:
@@ -162,14 +197,17 @@ rule fig_7_11:
     log:
         "results/figures/fig_7_11.log",
     script:
-        "../scripts/ch7_fig_mohr.py"
+        "../scripts/ch7/fig_mohr.py"
 
 
 rule fig_7_16:
     input:
+        unpack(run_inputs(
+            f"{RUN_ROOT}/ch7_matrix/{CH7_VARIANTS['ch7_matrix'][0]}/meta.json", "example")),
         traces=[f"results/tables/ch7/{s}/{v}/traces.csv" for s, v in CH7_RUNS
                 if s not in ("ch7_elastic", "ch7_double")],
-        example=f"{RUN_ROOT}/ch7_matrix/{CH7_VARIANTS['ch7_matrix'][0]}/meta.json",
+        summaries=[f"results/tables/ch7/{s}/{v}/summary.json" for s, v in CH7_RUNS
+                   if s not in ("ch7_elastic", "ch7_double")],
     output:
         "results/figures/fig_7_16.png",
     params:
@@ -179,18 +217,20 @@ rule fig_7_16:
     log:
         "results/figures/fig_7_16.log",
     script:
-        "../scripts/ch7_fig_fractures.py"
+        "../scripts/ch7/fig_fractures.py"
 
 
 rule fig_7_20_21:
     # 7-20: c = 0.01, 7-21: c = 0.015; dips 5, 10, 15, seed 1
     input:
+        unpack(run_inputs(
+            lambda wc: [f"{RUN_ROOT}/ch7_rotation/{v}/meta.json"
+                for v in CH7_VARIANTS["ch7_rotation"]
+                if v.startswith(CH7_ROTATION[wc.n])
+                and v.endswith(".s1")])),
         rotation=lambda wc: [f"results/tables/ch7/ch7_rotation/{v}/rotation.csv"
                              for v in CH7_VARIANTS["ch7_rotation"]
                              if v.startswith(CH7_ROTATION[wc.n]) and v.endswith(".s1")],
-        metas=lambda wc: [f"{RUN_ROOT}/ch7_rotation/{v}/meta.json"
-                          for v in CH7_VARIANTS["ch7_rotation"]
-                          if v.startswith(CH7_ROTATION[wc.n]) and v.endswith(".s1")],
     output:
         "results/figures/fig_7_{n}.png",
     wildcard_constraints:
@@ -200,12 +240,13 @@ rule fig_7_20_21:
     log:
         "results/figures/fig_7_{n}.log",
     script:
-        "../scripts/ch7_fig_rotation.py"
+        "../scripts/ch7/fig_rotation.py"
 
 
 rule fig_7_22:
     input:
-        metas=PATHS.scene_run_files("ch7_ends", CH7_VARIANTS["ch7_ends"], "meta.json"),
+        unpack(run_inputs(
+            PATHS.scene_run_files("ch7_ends", CH7_VARIANTS["ch7_ends"], "meta.json"))),
     output:
         "results/figures/fig_7_22.png",
     params:
@@ -214,14 +255,17 @@ rule fig_7_22:
     log:
         "results/figures/fig_7_22.log",
     script:
-        "../scripts/ch7_fig_states.py"
+        "../scripts/ch7/fig_states.py"
 
 
 rule fig_7_17:
     input:
+        unpack(run_inputs(
+            f"{RUN_ROOT}/ch7_elastic/{CH7_VARIANTS['ch7_elastic'][0]}/meta.json", "example")),
         traces=[f"results/tables/ch7/ch7_elastic/{v}/traces.csv"
                 for v in CH7_VARIANTS["ch7_elastic"]],
-        example=f"{RUN_ROOT}/ch7_elastic/{CH7_VARIANTS['ch7_elastic'][0]}/meta.json",
+        summaries=[f"results/tables/ch7/ch7_elastic/{v}/summary.json"
+                   for v in CH7_VARIANTS["ch7_elastic"]],
     output:
         "results/figures/fig_7_17.png",
     params:
@@ -231,7 +275,7 @@ rule fig_7_17:
     log:
         "results/figures/fig_7_17.log",
     script:
-        "../scripts/ch7_fig_fractures.py"
+        "../scripts/ch7/fig_fractures.py"
 
 
 rule fig_7_states:
@@ -239,8 +283,9 @@ rule fig_7_states:
     # matrix by cohesion (0.01, 0.015) and dip (5, 10, 15), 7-19 elastic matrix (c = 0.05,
     # 0.15; final state, not the first-fracture snapshot); seed 1
     input:
-        metas=lambda wc: PATHS.scene_run_files(CH7_STATES[wc.n],
-                                               CH7_S1[CH7_STATES[wc.n]], "meta.json"),
+        unpack(run_inputs(
+            lambda wc: PATHS.scene_run_files(CH7_STATES[wc.n], CH7_S1[CH7_STATES[wc.n]],
+                                             "meta.json"))),
     output:
         "results/figures/fig_7_{n}.png",
     wildcard_constraints:
@@ -251,12 +296,13 @@ rule fig_7_states:
     log:
         "results/figures/fig_7_{n}.log",
     script:
-        "../scripts/ch7_fig_states.py"
+        "../scripts/ch7/fig_states.py"
 
 
 rule fig_7_15:
     input:
-        metas=PATHS.scene_run_files("ch7_double", CH7_VARIANTS["ch7_double"][:1], "meta.json"),
+        unpack(run_inputs(
+            PATHS.scene_run_files("ch7_double", CH7_VARIANTS["ch7_double"][:1], "meta.json"))),
     output:
         "results/figures/fig_7_15.png",
     params:
@@ -265,14 +311,15 @@ rule fig_7_15:
     log:
         "results/figures/fig_7_15.log",
     script:
-        "../scripts/ch7_fig_states.py"
+        "../scripts/ch7/fig_states.py"
 
 
 rule fig_7_13:
     input:
+        unpack(run_inputs(
+            f"{RUN_ROOT}/ch7_confining/{CH7_VARIANTS['ch7_confining'][0]}/meta.json", "example")),
         runs="results/tables/ch7_runs.csv",
         materials="results/calibration/materials.csv",
-        example=f"{RUN_ROOT}/ch7_confining/{CH7_VARIANTS['ch7_confining'][0]}/meta.json",
     output:
         "results/figures/fig_7_13.png",
     params:
@@ -283,4 +330,4 @@ rule fig_7_13:
     log:
         "results/figures/fig_7_13.log",
     script:
-        "../scripts/ch7_fig_mohr.py"
+        "../scripts/ch7/fig_mohr.py"

@@ -24,4 +24,4 @@ rule figure_stress_strain:
     log:
         "results/figures/{name}.log",
     script:
-        "../scripts/fig_stress_strain.py"
+        "../scripts/common/fig_stress_strain.py"

@@ -1,6 +1,7 @@
-# Stage 2: one YADE run per scene variant. Only meta.json, timeseries.csv and events.csv are
-# declared outputs (moved into place when the run completes), so an interrupted run's
-# checkpoints in <run>/work/ survive and the re-run resumes from them.
+# Stage 2: one YADE run per scene variant. meta.json, timeseries.csv, events.csv and snapshots/
+# are the declared outputs, written in <run>/work/ and moved into place when the run completes,
+# so an interrupted run's checkpoints and partial outputs in <run>/work/ survive and the re-run
+# resumes from them.
 
 localrules:
     spec,
@@ -14,7 +15,7 @@ rule spec:
     log:
         PATHS.run_path("spec.log"),
     script:
-        "../scripts/write_spec.py"
+        "../scripts/common/write_spec.py"
 
 
 rule simulate:
@@ -29,12 +30,15 @@ rule simulate:
         meta=PATHS.run_path("meta.json"),
         timeseries=PATHS.run_path("timeseries.csv"),
         events=PATHS.run_path("events.csv"),
+        snapshots=directory(PATHS.run_path("snapshots")),
     params:
         out=lambda wc, output: str(Path(output.meta).parent),
         py=PY,
         packing=lambda wc, input: f"--packing {input.packing}" if input.packing else "",
     log:
         PATHS.run_path("run.log"),
+    benchmark:
+        PATHS.run_path("benchmark.tsv")
     threads: config.get("threads_per_run", 1)
     resources:
         mem_mb=8000,

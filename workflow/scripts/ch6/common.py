@@ -14,7 +14,7 @@ from analysis.pure_shear import run_summary
 from scenes.ch6_3 import sph_pure_shear_plan
 from workflow.specs import deep_merge
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 
 
 def derive(spec: dict, overrides: dict, name: str) -> dict:
@@ -33,7 +33,7 @@ def run(py: str, spec: dict, out: Path) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     (out / "spec.json").write_text(json.dumps(spec, indent=1))
     plan = sph_pure_shear_plan(spec)
-    r = subprocess.run([py, str(ROOT / "scenes/run_scene.py"), "--spec",
+    r = subprocess.run([py, "-m", "scenes.run_scene", "--spec",
                         str(out / "spec.json"), "--out", str(out)], capture_output=True,
                        text=True)
     (out / "run.log").write_text(r.stdout + r.stderr)

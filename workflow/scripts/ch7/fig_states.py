@@ -5,7 +5,7 @@ states of several runs side by side (``params.mode = final``) or the evolution o
 import sys
 import textwrap
 
-from ch7_common import caption, draw_state, plt, snapshot, spec_of
+from workflow.scripts.ch7.common import caption, draw_state, plt, snapshot, spec_of
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 sys.stderr = open(sm.log[0], "w")

@@ -9,18 +9,18 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from ch7_common import caption, draw_state, plt, snapshot, spec_of
 
 from analysis.fractures import crossing_traces
+from workflow.scripts.ch7.common import caption, draw_state, plt, snapshot, spec_of
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 sys.stderr = open(sm.log[0], "w")
 col = sm.params.column
 alls, cross = [], []
-for p in sm.input.traces:
+for p, sp in zip(sm.input.traces, sm.input.summaries, strict=True):
     t = pd.read_csv(p)
     if len(t):
-        thick = json.loads((Path(p).parent / "summary.json").read_text())["thickness"]
+        thick = json.loads(Path(sp).read_text())["thickness"]
         alls.append(t)
         cross.append(crossing_traces(t, thick))
 fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.4), gridspec_kw={"width_ratios": [1, 2]})

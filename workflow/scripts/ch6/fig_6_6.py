@@ -15,8 +15,8 @@ from analysis.pure_shear import wall_strains  # noqa: E402
 sm = snakemake  # noqa: F821 - injected by Snakemake
 sys.stderr = open(sm.log[0], "w")
 fig, ax = plt.subplots(figsize=(5.5, 4))
-for ts_path in sm.input.series:
-    spec = json.loads((Path(ts_path).parent / "spec.json").read_text())
+for ts_path, spec_path in zip(sm.input.series, sm.input.specs, strict=True):
+    spec = json.loads(Path(spec_path).read_text())
     if spec["fluid"]["viscosity"] != sm.params.viscosity:
         continue
     s = wall_strains(pd.read_csv(ts_path), spec["block"]["width"] / spec["block"]["nx"])

@@ -4,7 +4,8 @@
 import sys
 
 import pandas as pd
-from ch7_common import caption, plt, spec_of
+
+from workflow.scripts.ch7.common import caption, plt, spec_of
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 sys.stderr = open(sm.log[0], "w")

@@ -15,7 +15,7 @@ from pathlib import Path
 import pandas as pd
 
 from scenes.ch6_3 import sph_pure_shear_plan
-from workflow.scripts.ch6_common import derive, run
+from workflow.scripts.ch6.common import derive, run
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 sys.stderr = open(sm.log[0], "w")

@@ -8,10 +8,10 @@ import sys
 
 import numpy as np
 import pandas as pd
-from ch7_common import plt, spec_of
 
 from analysis.boudinage import envelope_for
 from analysis.mohr import circle_points, mohr_circle, sigma3_at_failure
+from workflow.scripts.ch7.common import plt, spec_of
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 sys.stderr = open(sm.log[0], "w")

@@ -26,7 +26,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from workflow.scripts.ch6_common import ROOT, derive, run
+from workflow.scripts.ch6.common import ROOT, derive, run
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 sys.stderr = open(sm.log[0], "w")
@@ -44,7 +44,7 @@ cases.append((f"scaling_re{4 * re0:g}", {"fluid": {"reynolds": 4 * re0, "couplin
 
 
 def bench(spec_path: Path, k: int) -> dict:
-    b = subprocess.run([sm.params.py, str(ROOT / "benchmarks/coupling/cost.py"),
+    b = subprocess.run([sm.params.py, "-m", "benchmarks.coupling.cost",
                         str(spec_path), str(sm.params.bench_steps), str(sm.params.bench_rounds),
                         str(k)], capture_output=True, text=True)
     line = [s for s in b.stdout.splitlines() if s.startswith("RESULT ")]

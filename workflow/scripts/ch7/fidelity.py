@@ -21,11 +21,11 @@ METRICS = ["structure", "n_blocks", "n_broken", "first_fracture_strain", "block_
            "rotation_sign_fraction", "rotation_mean_sign", "s1_tail", "n_particles", "steps",
            "wall_s"]
 rows = []
-for kind, paths in (("quick", sm.input.quick), ("4x slower loading", sm.input.fine)):
-    for p in paths:
+for kind, paths, spec_paths in (("quick", sm.input.quick, sm.input.quick_specs),
+                                ("4x slower loading", sm.input.fine, sm.input.fine_specs)):
+    for p, sp in zip(paths, spec_paths, strict=True):
         s = json.loads(Path(p).read_text())
-        spec = json.loads((Path(p).parents[4] / "runs" / s["scene"] / s["variant"]
-                           / "spec.json").read_text())
+        spec = json.loads(Path(sp).read_text())
         case = f"c{s['cohesion']:g}_f{s['confining']:g}"
         rows.append({"case": case, "run": kind, "scene": s["scene"], "variant": s["variant"],
                      "strain_rate": spec["loading"]["strain_rate"],
