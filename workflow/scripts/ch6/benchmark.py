@@ -26,7 +26,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from workflow.scripts.ch6.common import ROOT, derive, run
+from workflow.scripts.ch6.common import derive, run
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 sys.stderr = open(sm.log[0], "w")
