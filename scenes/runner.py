@@ -43,9 +43,10 @@ class StepLoop:
         self.in_step = 0.0  # seconds inside O.step() / the stepper (the rest is ours)
         rec.triggers = bool(r.get("event_triggers", True))
 
-    def step(self) -> int:
-        """Advance one step through the protocol; returns the new step number."""
-        O, rec = self.O, self.rec
+    def advance(self) -> int:
+        """Items 1-3 of the protocol (controllers, hooks, the step itself); returns the new
+        step number. :meth:`step` is this plus the work after the step."""
+        O = self.O
         step = O.iter
         for c in self.ctrls:
             c.apply(O, step)
@@ -54,7 +55,12 @@ class StepLoop:
         t = time.perf_counter()
         self.stepper.step() if self.stepper is not None else O.step()
         self.in_step += time.perf_counter() - t
-        step = O.iter
+        return O.iter
+
+    def step(self) -> int:
+        """Advance one step through the whole protocol; returns the new step number."""
+        rec = self.rec
+        step = self.advance()
         if step == 1:
             self.after_bonding()
         rec.watch(step, self.ev_every)

@@ -321,12 +321,12 @@ def case_rolling_resistance():
 def _failing_biaxial(use_raw: tuple) -> tuple:
     """A smoke biaxial sample at 5x the smoke rate (past its peak, bonds breaking in tension and
     in shear, within 15k steps), bonded, with one recorder per entry of ``use_raw`` (raw memory
-    reader on / off). Returns (controllers, hooks, recorders)."""
+    reader on / off). Returns (the runner's step loop, recorders)."""
     import tempfile
     from pathlib import Path as _P
 
     from packing.generate import generate
-    from scenes.registry import family
+    from scenes.runner import start_in_memory
     from workflow import specs
     from yade_scripts.recorder import Recorder
 
@@ -335,13 +335,11 @@ def _failing_biaxial(use_raw: tuple) -> tuple:
     spec["loading"].update({"strain_rate": 1.0e-3, "t0": 0, "t1": 500})
     pk = generate(spec["packing"]["width"], spec["packing"]["height"], spec["packing"]["r_min"],
                   spec["packing"]["r_max"], spec["seed"])
-    fam = family("bonded_biaxial")
-    O.reset()
-    info = fam.build(spec, O, pk)
-    O.step()
-    bonds.finish_bonding(O, info.get("bond_constants"))
-    ctrls = fam.attach(spec, info)
-    hooks = fam.hooks(spec, info, O)
+    # the runner's scene and step protocol (scenes.runner); the recorders are the test's own
+    loop = start_in_memory(spec, O, pk, tempfile.mkdtemp())
+    loop.advance()  # the bonding step
+    bonds.finish_bonding(O, loop.info.get("bond_constants"))
+    info = loop.info
     walls = {k: tuple(v) for k, v in info["walls"].items()}
     recs = []
     for raw in use_raw:
@@ -350,15 +348,7 @@ def _failing_biaxial(use_raw: tuple) -> tuple:
         r.open(None)
         r.init_bonds()
         recs.append(r)
-    return ctrls, hooks, recs
-
-
-def _step(ctrls, hooks) -> None:
-    for c in ctrls:
-        c.apply(O, O.iter)
-    for h in hooks:
-        h.apply(O, O.iter)
-    O.step()
+    return loop, recs
 
 
 def _events(rec) -> list:
@@ -375,12 +365,12 @@ def case_watch_vs_scan():
     run.event_triggers false (a full scan every 25 steps) and one scanning every bond through
     the API after every step (the reference). Returns the four event lists (step, id1, id2),
     the API recorder's counters and the raw recorder's reader state."""
-    ctrls, hooks, recs = _failing_biaxial((True, False, False, False))
+    loop, recs = _failing_biaxial((True, False, False, False))
     raw, watch, ref, interval = recs
     interval.triggers = False  # run.event_triggers: false
     steps = int(sys.argv[2]) if len(sys.argv) > 2 else 12000
     for _ in range(steps):
-        _step(ctrls, hooks)
+        loop.advance()
         raw.watch(O.iter, 25)
         watch.watch(O.iter, 25)
         interval.watch(O.iter, 25)
@@ -400,7 +390,7 @@ def case_raw_fallback():
     the API and write the same events as a recorder on the API path from the start."""
     from yade_scripts import raw_bonds
 
-    ctrls, hooks, recs = _failing_biaxial((True, False))
+    loop, recs = _failing_biaxial((True, False))
     bad, api = recs
     bound = bad.raw_reason
     og, op, oc = bad._raw.offsets
@@ -410,7 +400,7 @@ def case_raw_fallback():
     steps = int(sys.argv[2]) if len(sys.argv) > 2 else 8000
     first = O.iter + 1  # the first step watched
     for _ in range(steps):
-        _step(ctrls, hooks)
+        loop.advance()
         bad.watch(O.iter, 25)
         api.watch(O.iter, 25)
     out = {"bound": bound, "reason": bad.raw_reason, "steps": steps, "first": first}
