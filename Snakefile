@@ -34,6 +34,10 @@ PATHS = RunPaths(PRESET)
 RUN_ROOT = PATHS.root
 RUNS = specs.resolve_all(config, PRESET)
 PACKINGS = {spec["packing_id"]: spec for spec in RUNS.values() if spec["packing_id"]}
+# stability probes (rule probe): runs whose failure is an outcome; the other scenes' runs are
+# the simulate rule's
+PROBES = sorted(s for s, sc in config["scenes"].items() if sc.get("probe"))
+RUN_SCENES = sorted(s for s in config["scenes"] if s not in PROBES)
 
 
 include: "workflow/rules/packing.smk"

@@ -197,3 +197,39 @@ scenes:
     extends: bonded_calibration_biaxial
     base: {material: {eta_roll: 0.1}}
     grids: [*seeds_confinements]
+
+  # Stability of the bonded material at its extremes (issue 4 item 7; rule dem_extremes ->
+  # results/benchmarks/dem_extremes.csv): the smoke-size biaxial sample (10 x 20, confining 0.01)
+  # at every preset, loaded at 1e-3 so that bonds break, cohesion 1e-4..1, walls 100 and 1e4 x
+  # stiffer, dt 0.1..0.9 of the critical step predicted from the packing's bonds and one above
+  # it; the same model time in every case (12000 steps at dt fraction 0.5, t0/t1 and steps
+  # scaled by 0.5 / fraction). A probe: each case is a run whose failure is its outcome
+  # (stable / refused / diverged), recorded in outcome.json.
+  dem_extremes:
+    extends: bonded_calibration_biaxial
+    probe: true
+    base:
+      packing: {width: 10.0, height: 20.0}
+      loading: {strain_rate: 1.0e-3, confining_stress: 0.01}
+      run: {record_every: 100, events_every: 100, progress_seconds: 60}
+    presets:
+      smoke: {run: {record_every: 100, events_every: 100, progress_seconds: 60}}
+      paper: {packing: {width: 10.0, height: 20.0}, loading: {strain_rate: 1.0e-3}}
+    variants:
+      base: &dt05 {material: {cohesion: 0.01, wall_young_factor: 1.0},
+                   loading: {t0: 500, t1: 1000}, run: {dt_factor: 0.5, steps: 12000}}
+      cohesion_1e-4: {<<: *dt05, material: {cohesion: 1.0e-4}}
+      cohesion_1e-3: {<<: *dt05, material: {cohesion: 1.0e-3}}
+      cohesion_0.1: {<<: *dt05, material: {cohesion: 0.1}}
+      cohesion_1: {<<: *dt05, material: {cohesion: 1.0}}
+      stiff_walls_100: {<<: *dt05, material: {cohesion: 0.01, wall_young_factor: 100.0}}
+      stiff_walls_1e4: {<<: *dt05, material: {cohesion: 0.01, wall_young_factor: 10000.0}}
+      dt_0.1: {loading: {t0: 2500, t1: 5000}, run: {dt_factor: 0.1, steps: 60000}}
+      dt_0.3: {loading: {t0: 833, t1: 1666}, run: {dt_factor: 0.3, steps: 20000}}
+      dt_0.7: {loading: {t0: 357, t1: 714}, run: {dt_factor: 0.7, steps: 8571}}
+      dt_0.9: &dt09 {loading: {t0: 277, t1: 555}, run: {dt_factor: 0.9, steps: 6667}}
+      dt_1.2_above_critical: {loading: {t0: 208, t1: 416}, run: {dt_factor: 1.2, steps: 5000}}
+      cohesion_1e-4_dt_0.9: {<<: *dt09, material: {cohesion: 1.0e-4}}
+      cohesion_1_dt_0.9: {<<: *dt09, material: {cohesion: 1.0}}
+      cohesion_1_stiff_walls_1e4_dt_0.9: {<<: *dt09,
+                                          material: {cohesion: 1.0, wall_young_factor: 10000.0}}

@@ -65,3 +65,71 @@ scenes:
       mu3000_s100: {fluid: {viscosity: 3000.0}, loading: {differential_stress: 100.0, mean_stress: 400.0}}
       mu3000_s200: {fluid: {viscosity: 3000.0}, loading: {differential_stress: 200.0, mean_stress: 800.0}}
       mu3000_s300: {fluid: {viscosity: 3000.0}, loading: {differential_stress: 300.0, mean_stress: 1000.0}}
+
+  # Stability at the extremes (rule ch6_extremes -> results/benchmarks/coupling_extremes.csv):
+  # viscosities 10x below (50 Pa s) and above (30000 Pa s) the thesis range and the largest
+  # differential stress (300 Pa at the lowest viscosity, the fastest flow), each (a) with the
+  # workflow's density scaling (block Reynolds number fixed), (b) at the thesis density
+  # 1000 kg/m^3 (no scaling), (c) at the fixed scaled density of the mu = 1000 Pa s,
+  # sigma_diff = 100 Pa case; 0.05 strain. Probes: a run either completes (its measured viscosity
+  # is reported) or is refused up front by the family (exit 2: reason and estimated steps) or
+  # stopped by a guard (exit 3). The preset's coupling interval (quick: k = 4).
+  ch6_extremes:
+    extends: ch6_pure_shear
+    probe: true
+    base:
+      loading: {final_strain: 0.05, mean_stress: 400.0}  # the mean stress of mu1000_s100
+      run: {min_records: 100}
+    presets:
+      smoke: {loading: {final_strain: 0.05}}
+    grids:
+      - &extreme_points
+        name: "mu{p}_s{p[1]}_reynolds"
+        axes:
+          p: {key: [fluid.viscosity, loading.differential_stress],
+              values: [[50.0, 100.0], [30000.0, 100.0], [500.0, 300.0]]}
+      - {<<: *extreme_points, name: "mu{p}_s{p[1]}_thesis_density",
+         axes: {p: {key: [fluid.viscosity, loading.differential_stress, fluid.density],
+                    values: [[50.0, 100.0, 1000.0], [30000.0, 100.0, 1000.0],
+                             [500.0, 300.0, 1000.0]]}}}
+      - {<<: *extreme_points, name: "mu{p}_s{p[1]}_fixed_density",
+         axes: {p: {key: [fluid.viscosity, loading.differential_stress,
+                          fluid.reynolds_reference],
+                    values: [[50.0, 100.0, &ref {viscosity: 1000.0, differential_stress: 100.0}],
+                             [30000.0, 100.0, *ref], [500.0, 300.0, *ref]]}}}
+
+  # Coupling speed/accuracy benchmark (rule ch6_coupling_benchmark -> results/benchmarks/
+  # coupling.csv), mu = 1000 Pa s, sigma_diff = 100 Pa: res<n> = the measured-viscosity error
+  # against resolution (fluid particles across, rows ~ 2 n / sqrt 3) at coupling interval k = 1;
+  # res<nx>_k<k> = the preset's resolution with the multi-rate scheme (k fluid sub-steps per
+  # YADE step); scaling_re<Re> = a second density scaling (block Reynolds number 4x). Probes, so
+  # that a case that fails is a row, not a failed workflow.
+  ch6_coupling_bench:
+    extends: ch6_pure_shear
+    probe: true
+    base:
+      loading: {differential_stress: 100.0, mean_stress: 400.0}  # as mu1000_s100
+      run: {min_records: 100}
+    presets:
+      quick: {fluid: {coupling_interval: 1}}  # k = 1 unless the case sets it
+    grids:
+      - name: "res{n}"
+        axes: {n: {key: [block.nx, block.ny], values: []}}
+        preset_values:
+          smoke: {n: [[6, 7], [8, 9], [10, 12]]}
+          quick: {n: [[10, 12], [20, 23], [30, 35]]}
+          paper: {n: [[10, 12], [20, 23], [40, 46]]}
+      - name: "res{n}_k{k}"
+        axes:
+          n: {key: block.nx, values: []}
+          k: {key: fluid.coupling_interval, values: []}
+        preset_values:
+          smoke: {n: [8], k: [2]}
+          quick: {n: [20], k: [2, 4, 8]}
+          paper: {n: [30], k: [2, 4, 8]}
+      - name: "scaling_re{re}"
+        axes: {re: {key: fluid.reynolds, values: []}}
+        preset_values:
+          smoke: {re: [0.16]}
+          quick: {re: [0.04]}
+          paper: {re: [0.04]}

@@ -81,7 +81,9 @@ def sph_pure_shear_plan(spec: dict) -> dict:
     Block: nx x ny fluid particles on a triangular lattice (spacing dx = width / nx, row
     distance dy = dx sqrt(3)/2), height ny dy. Expected rates (incompressible plane strain,
     sigma_diff = 4 mu |d eps_yy/dt| = 2 mu d(eps_xx - eps_yy)/dt): rate_yy = sigma_diff/(4 mu).
-    Density: ``fluid.density`` [kg/m^3] if given (1000 = the thesis, no scaling), else density
+    Density: ``fluid.density`` [kg/m^3] if given (1000 = the thesis, no scaling), else the
+    density ``fluid.reynolds_reference`` (a viscosity and differential stress) would get, else
+    density
     (mass) scaling to the block Reynolds number ``fluid.reynolds`` = rho rate_yy W H / mu.
     Sound speed from the bulk modulus K = rho c0^2 = bulk_over_stress x the largest stress in
     the block, max(sigma_diff, mean_stress + sigma_diff/2) (density varies by
@@ -110,6 +112,12 @@ def sph_pure_shear_plan(spec: dict) -> dict:
     if "density" in f:
         rho = float(f["density"])
         scaling = "none" if rho == 1000.0 else "fixed"
+    elif "reynolds_reference" in f:  # the density the reference case gets (fixed across cases)
+        ref = f["reynolds_reference"]
+        mu_r = float(ref["viscosity"])
+        rate_r = float(ref["differential_stress"]) / (4.0 * mu_r)
+        rho = f["reynolds"] * mu_r / (rate_r * width * height)
+        scaling = "fixed"
     else:
         rho = f["reynolds"] * mu / (rate_yy * width * height)
         scaling = "reynolds"
@@ -462,7 +470,12 @@ def stepper_sph_pure_shear(spec, info, O) -> PureShearStepper:
 
 
 def _derive_steps(spec: dict) -> None:
-    spec["run"]["steps"] = sph_pure_shear_plan(spec)["steps"]
+    """run.steps from the plan; with ``run.min_records``, record_every lowered so that a short
+    run (large dt) still writes that many records (a steady-rate fit needs them)."""
+    r = spec["run"]
+    r["steps"] = steps = sph_pure_shear_plan(spec)["steps"]
+    if "min_records" in r:
+        r["record_every"] = max(1, min(int(r["record_every"]), steps // int(r["min_records"])))
 
 
 # no packing (the SPH lattice is built by the family); steps follow from the SPH time step

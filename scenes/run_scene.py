@@ -276,6 +276,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
         "particle_steps_per_s": len(rec.ids) * (target - (resume_step or 0)) / max(wall, 1e-9),
         "n_particles": len(rec.ids),
         "dt": O.dt,
+        "critical_dt": loop.critical_dt,
         "versions": {"yade": yade.version, "numba": numba.__version__,
                      "numpy": np.__version__, "python": sys.version.split()[0]},
         "threads": threads,
@@ -297,7 +298,48 @@ def main(argv=None) -> int:
     ap.add_argument("--packing", type=Path, default=None, help="omitted by packing-free scenes")
     ap.add_argument("--out", required=True, type=Path)
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--probe", action="store_true",
+                    help="a stability probe: a failure is an outcome, not an error; always exit "
+                         "0 after writing outcome.json and outcome_timeseries.csv")
     a = ap.parse_args(argv)
+    if not a.probe:
+        return execute(a)
+    try:
+        code = execute(a)
+    except Exception:  # noqa: BLE001 - an error is one of the outcomes a probe records
+        code = 1
+    write_outcome(a.out, code)
+    return 0
+
+
+OUTCOMES = {0: "stable", 2: "refused", 3: "diverged", 4: "budget"}
+
+
+def write_outcome(out: Path, code: int) -> None:
+    """``outcome.json`` (exit code, outcome, cause, dt and critical step, bonds broken, largest
+    kinetic energy, wall time) and ``outcome_timeseries.csv`` (the run's time series, partial
+    if it failed, header only if it never started) of a probe run."""
+    done = out / "timeseries.csv" if code == 0 else out / "work" / "timeseries.csv"
+    rows = done.read_text() if done.exists() else ""
+    (out / "outcome_timeseries.csv").write_text(rows)
+    meta = json.loads((out / "meta.json").read_text()) if code == 0 else {}
+    failed = out / "FAILED.json"
+    cause = json.loads(failed.read_text())["cause"] if code and failed.exists() else ""
+    n_broken = ke_max = None
+    if rows.count("\n") > 1:
+        import pandas as pd
+
+        ts = pd.read_csv(done)
+        n_broken, ke_max = int(ts["n_broken"].iloc[-1]), float(ts["kinetic_energy"].max())
+    write_json(out / "outcome.json", {
+        "exit_code": code, "outcome": OUTCOMES.get(code, "failed"), "cause": cause,
+        "dt": meta.get("dt"), "critical_dt": meta.get("critical_dt"), "n_broken": n_broken,
+        "kinetic_energy_max": ke_max, "wall_s": meta.get("wall_s"),
+        "steps": meta.get("steps"), "meta": meta})
+
+
+def execute(a) -> int:
+    """One run (the runner's exit codes, see the module docstring)."""
     spec = json.loads(a.spec.read_text())
     out = a.out
     out.mkdir(parents=True, exist_ok=True)

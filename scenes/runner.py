@@ -41,6 +41,7 @@ class StepLoop:
         self.snap_every = int(r["snapshot_every"])
         self.check_guards = check_guards
         self.in_step = 0.0  # seconds inside O.step() / the stepper (the rest is ours)
+        self.critical_dt = None  # the critical step estimate, known after the bonding step
         rec.triggers = bool(r.get("event_triggers", True))
 
     def advance(self) -> int:
@@ -86,6 +87,7 @@ class StepLoop:
             raise Refused(str(exc)) from None
         print(f"[run] dt = {O.dt:.4g}, critical estimate {crit:.4g} ({O.dt / crit:.2f} of it)",
               flush=True)
+        self.critical_dt = crit
         return crit
 
     def rebind(self) -> None:

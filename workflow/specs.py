@@ -90,6 +90,19 @@ def format_value(v) -> str:
     return str(v)
 
 
+class _Label(str):
+    """An axis value in a name template: ``{axis}`` is its first value and, for an axis of
+    several keys, ``{axis[i]}`` the i-th."""
+
+    def __new__(cls, values):
+        obj = super().__new__(cls, format_value(values[0]))
+        obj.values = [format_value(v) for v in values]
+        return obj
+
+    def __getitem__(self, i):
+        return self.values[i] if isinstance(i, int) else str.__getitem__(self, i)
+
+
 def _set_path(d: dict, dotted: str, value) -> None:
     keys = dotted.split(".")
     for k in keys[:-1]:
@@ -121,10 +134,10 @@ def expand_grid(grid: dict, preset: str, where: str) -> dict[str, dict]:
                                   f"values, one per key {keys}")
             for k, x in zip(keys, vs, strict=True):
                 _set_path(override, k, x)
-            label[a] = format_value(vs[0])
+            label[a] = _Label(vs)
         try:
             name = grid["name"].format(**label)
-        except KeyError as exc:
+        except (KeyError, IndexError) as exc:
             raise ConfigError(f"{where}.name = {grid['name']!r}: unknown axis {exc} "
                               f"(axes: {sorted(axes)})") from None
         if name in out:
@@ -188,10 +201,20 @@ def load_schema() -> dict:
     return schema
 
 
+def _probe_limit(config: dict, err) -> bool:
+    """A time step above the schema's limit in a probe scene: allowed, because the runner
+    refuses it before stepping and that refusal is the outcome the probe records."""
+    p = list(err.absolute_path)
+    return (len(p) > 2 and p[0] == "scenes" and bool(config["scenes"].get(p[1], {}).get("probe"))
+            and p[-2:] == ["run", "dt_factor"] and err.validator == "maximum")
+
+
 def _schema_errors(config: dict, schema: dict) -> list[str]:
     msgs = []
     for err in sorted(Draft202012Validator(schema).iter_errors(config),
                       key=lambda e: list(e.absolute_path)):
+        if _probe_limit(config, err):
+            continue
         key = ".".join(str(p) for p in err.absolute_path) or "<top level>"
         sub = err.schema if isinstance(err.schema, dict) else {}
         if "$ref" in sub:

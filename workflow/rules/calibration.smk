@@ -192,21 +192,19 @@ rule dem_overhead:
 
 
 # Issue 4 item 7: stability at the extremes (cohesion 1e-4..1, stiff walls, dt 0.1..0.9 of the
-# critical step, one above it): each case run by the runner -> stable / refused / failed + reason.
+# critical step, one above it): each case is a probe run of scene dem_extremes (config) ->
+# stable / refused / failed + reason.
+DEM_EXTREMES = specs.preset_variants(config, "dem_extremes", PRESET)
+
+
 rule dem_extremes:
+    input:
+        outcomes=PATHS.scene_run_files("dem_extremes", DEM_EXTREMES, "outcome.json"),
+        series=PATHS.scene_run_files("dem_extremes", DEM_EXTREMES, "outcome_timeseries.csv"),
+        specs=PATHS.scene_run_files("dem_extremes", DEM_EXTREMES, "spec.json"),
     output:
         "results/benchmarks/dem_extremes.csv",
-    params:
-        module="benchmarks.dem.extremes",
-        workdir="results/benchmarks/dem_extremes_work",
-        steps=12000,
-        py=PY,
     log:
         "results/benchmarks/dem_extremes.log",
-    threads: 1
-    resources:
-        mem_mb=2000,
-        runtime=30,
-    shell:
-        "{params.py} -m {params.module} --out {output} --workdir {params.workdir}"
-        " --steps {params.steps} > {log} 2>&1"
+    script:
+        "../scripts/calibration/extremes.py"

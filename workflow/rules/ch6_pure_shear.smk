@@ -52,25 +52,28 @@ rule fig_6_7:
         "../scripts/ch6/fig_6_7.py"
 
 
-# resolution levels (fluid particles across) of the benchmark, per preset
-CH6_BENCH = {"smoke": [6, 8, 10], "quick": [10, 20, 30], "paper": [10, 20, 40]}
-# coupling intervals k (fluid sub-steps per YADE step) benchmarked at the preset's resolution
-CH6_INTERVALS = {"smoke": [1, 2], "quick": [1, 2, 4, 8], "paper": [1, 2, 4, 8]}
+# the coupling benchmark's and the extremes' cases are probe runs of scenes ch6_coupling_bench
+# and ch6_extremes (config/ch6.yaml)
+CH6_BENCH = specs.preset_variants(config, "ch6_coupling_bench", PRESET)
+CH6_EXTREMES = specs.preset_variants(config, "ch6_extremes", PRESET)
+
+
+def probe_inputs(scene, variants):
+    return {"outcomes": PATHS.scene_run_files(scene, variants, "outcome.json"),
+            "series": PATHS.scene_run_files(scene, variants, "outcome_timeseries.csv"),
+            "specs": PATHS.scene_run_files(scene, variants, "spec.json")}
 
 
 rule ch6_coupling_benchmark:
     input:
-        spec=f"{RUN_ROOT}/{CH6}/mu1000_s100/spec.json",
+        **probe_inputs("ch6_coupling_bench", CH6_BENCH),
     output:
         "results/benchmarks/coupling.csv",
     params:
-        resolutions=CH6_BENCH[PRESET],
-        intervals=CH6_INTERVALS[PRESET],
         quick_nx=RUNS[(CH6, "mu1000_s100")]["block"]["nx"],
         bench_steps=20,
         bench_rounds=100,
         py=PY,
-        work="results/benchmarks/coupling_runs",
     threads: 1
     log:
         "results/benchmarks/coupling.log",
@@ -80,13 +83,9 @@ rule ch6_coupling_benchmark:
 
 rule ch6_extremes:
     input:
-        spec=f"{RUN_ROOT}/{CH6}/mu1000_s100/spec.json",
+        **probe_inputs("ch6_extremes", CH6_EXTREMES),
     output:
         "results/benchmarks/coupling_extremes.csv",
-    params:
-        py=PY,
-        work="results/benchmarks/coupling_extremes_runs",
-    threads: 1
     log:
         "results/benchmarks/coupling_extremes.log",
     script:

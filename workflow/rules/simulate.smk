@@ -31,6 +31,8 @@ rule simulate:
         timeseries=PATHS.run_path("timeseries.csv"),
         events=PATHS.run_path("events.csv"),
         snapshots=directory(PATHS.run_path("snapshots")),
+    wildcard_constraints:
+        scene="|".join(RUN_SCENES),
     params:
         out=lambda wc, output: str(Path(output.meta).parent),
         py=PY,
@@ -46,3 +48,33 @@ rule simulate:
     shell:
         "OMP_NUM_THREADS={threads} {params.py} -m scenes.run_scene --spec {input.spec}"
         " {params.packing} --out {params.out} --threads {threads} >> {log} 2>&1"
+
+
+rule probe:
+    # a stability probe: the run's outcome (stable / refused / diverged / budget / failed, with
+    # its cause) is the product, so a failing run fails no job
+    input:
+        spec=PATHS.run_path("spec.json"),
+        packing=lambda wc: (
+            [f"results/packings/{RUNS[(wc.scene, wc.variant)]['packing_id']}.npz"]
+            if RUNS[(wc.scene, wc.variant)]["packing_id"]
+            else []
+        ),
+    output:
+        outcome=PATHS.run_path("outcome.json"),
+        timeseries=PATHS.run_path("outcome_timeseries.csv"),
+    wildcard_constraints:
+        scene="|".join(PROBES) or "^$",
+    params:
+        out=lambda wc, output: str(Path(output.outcome).parent),
+        py=PY,
+        packing=lambda wc, input: f"--packing {input.packing}" if input.packing else "",
+    log:
+        PATHS.run_path("run.log"),
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=120,
+    shell:
+        "OMP_NUM_THREADS=1 {params.py} -m scenes.run_scene --probe --spec {input.spec}"
+        " {params.packing} --out {params.out} --threads 1 > {log} 2>&1"

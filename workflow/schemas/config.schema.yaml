@@ -43,6 +43,10 @@ $defs:
         description: another scene whose base and presets this scene's are merged onto
         type: string
       figure: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+      probe:
+        description: a stability probe (rule probe), whose runs' failures are outcomes
+          recorded in outcome.json that fail no job
+        type: boolean
       base: {$ref: "#/$defs/sceneParams"}
       presets:
         type: object
@@ -111,6 +115,14 @@ $defs:
     additionalProperties: false
     properties:
       seed: {type: integer, minimum: 0, maximum: 2147483647}
+      continue_from:
+        description: "ch. 8 two-stage runs: start from this run's final state (same preset)"
+        type: object
+        additionalProperties: false
+        required: [scene, variant]
+        properties:
+          scene: {type: string}
+          variant: {type: string}
       packing:
         type: object
         additionalProperties: false
@@ -141,6 +153,14 @@ $defs:
         properties:
           viscosity: {$ref: "#/$defs/positive", description: "dynamic viscosity mu [Pa s]"}
           density: {$ref: "#/$defs/positive", description: "rho0 [kg/m^3] (thesis 1000)"}
+          reynolds_reference:
+            description: the case whose Reynolds-scaled density every case takes (fixed density)
+            type: object
+            additionalProperties: false
+            required: [viscosity, differential_stress]
+            properties:
+              viscosity: {$ref: "#/$defs/positive"}
+              differential_stress: {$ref: "#/$defs/positive"}
           reynolds: {$ref: "#/$defs/positive",
                      description: "density scaling: rho = Re mu / (rate_yy W H)"}
           bulk_over_stress: {type: number, minimum: 1, description: "rho c0^2 / max(sigma_diff, mean_stress + sigma_diff/2)"}
@@ -163,6 +183,12 @@ $defs:
           ends: {enum: [open, round_welded, square_welded]}
           band_thickness: {$ref: "#/$defs/positive",
                            description: "ch. 7 double matrix: elastic band around the layer"}
+          setup: {enum: [matrix, block, layer],
+                  description: "ch. 8: matrix only, rigid block, or oblique layer"}
+          dip_direction: {enum: [left, right],
+                          description: "ch. 8: layer dips down to the left (dextral shear against the dip) or right (in the dip)"}
+          block_width: {$ref: "#/$defs/positive", description: "ch. 8 rigid block: short side"}
+          aspect_ratio: {type: number, minimum: 1, description: "ch. 8 rigid block: long / short side"}
       material:
         type: object
         additionalProperties: false
@@ -183,7 +209,7 @@ $defs:
                                description: "bonded: contacts with bending/twist moments"}
           eta_roll: {type: number, minimum: 0, maximum: 10,
                      description: "bonded: moments limited to eta_roll min(r1,r2) |Fn| (YADE etaRoll)"}
-          wall_young_factor: {type: number, minimum: 1.0e-3, maximum: 1.0e6,
+          wall_young_factor: {type: number, minimum: 1.0e-3, maximum: 1.0e+6,
                               description: "wall Young's modulus / material young (bonded)"}
           layer_double: {type: boolean,
                          description: "ch. 7: layer-layer pairs get twice the matrix forces"}
@@ -214,6 +240,18 @@ $defs:
           ramp_strain: {$ref: "#/$defs/nonneg", description: "eps_xx - eps_yy of the ramp"}
           filter_steps: {type: integer, minimum: 1, description: "side-force filter (steps)"}
           wall_mass_factor: {type: number, minimum: 1, description: "side-group inertia"}
+          mode: {enum: [simple, sub_simple, pure], description: "ch. 8 boundary loading"}
+          shear_rate: {$ref: "#/$defs/positive",
+                       description: "ch. 8: engineering shear-strain rate (1 / model time)"}
+          shear_velocity: {$ref: "#/$defs/positive",
+                           description: "ch. 8: the thesis's wall speed (each wall), with length_scale"}
+          length_scale: {$ref: "#/$defs/positive",
+                         description: "ch. 8: model height / the thesis's (for shear_velocity)"}
+          speedup: {type: number, minimum: 1, description: "ch. 8: rates x F, duration / F"}
+          final_shear_strain: {type: number, exclusiveMinimum: 0, maximum: 10,
+                               description: "ch. 8: run.steps follows from it"}
+          duration: {$ref: "#/$defs/positive",
+                     description: "ch. 8: model time at speedup 1 (run.steps follows)"}
       run:
         type: object
         additionalProperties: false
@@ -222,6 +260,8 @@ $defs:
           dt_factor: {type: number, exclusiveMinimum: 0, maximum: 1, description: "fraction of the critical step"}
           newton_damping: {type: number, minimum: 0, exclusiveMaximum: 1}
           record_every: {type: integer, minimum: 1}
+          min_records: {type: integer, minimum: 1,
+                        description: "sph_pure_shear: lower record_every to keep this many records"}
           events_every: {type: integer, minimum: 1}
           event_triggers: {type: boolean, description: "per-step break triggers (default true); false: bond scans every events_every steps only"}
           snapshot_every: {$ref: "#/$defs/step"}

@@ -1,6 +1,7 @@
 """Snakemake script: coupling speed/accuracy benchmark -> results/benchmarks/coupling.csv.
 
-Rows (one run each through the runner, mu = 1000 Pa s, sigma_diff = 100 Pa):
+Rows: one probe run each of scene ch6_coupling_bench (config/ch6.yaml), mu = 1000 Pa s,
+sigma_diff = 100 Pa:
 
 * ``res{n}``: measured-viscosity error (sigma_diff / (2 d(eps_xx - eps_yy)/dt) vs applied)
   against resolution (fluid particles across) and wall time, coupling interval k = 1;
@@ -19,28 +20,17 @@ path's own SPH work, because the run's timers and a separate bare benchmark see 
 on the shared machine)."""
 
 import json
-import math
 import subprocess
 import sys
 from pathlib import Path
 
 import pandas as pd
 
-from workflow.scripts.ch6.common import derive, run
+from workflow.scripts.ch6.common import summarise
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 sys.stderr = open(sm.log[0], "w")
-base = json.loads(Path(sm.input.spec).read_text())
-work = Path(sm.params.work)
 quick = sm.params.quick_nx
-# k = 1 set explicitly: the preset may use another interval (quick: 4)
-cases = [(f"res{n}", {"block": {"nx": n, "ny": int(round(n * 2.0 / math.sqrt(3.0)))},
-                      "fluid": {"coupling_interval": 1}})
-         for n in sm.params.resolutions]
-cases += [(f"res{quick}_k{k}", {"fluid": {"coupling_interval": k}})
-          for k in sm.params.intervals if k != 1]
-re0 = base["fluid"]["reynolds"]
-cases.append((f"scaling_re{4 * re0:g}", {"fluid": {"reynolds": 4 * re0, "coupling_interval": 1}}))
 
 
 def bench(spec_path: Path, k: int) -> dict:
@@ -73,15 +63,15 @@ def bench(spec_path: Path, k: int) -> dict:
 
 
 rows = []
-for name, ov in cases:
-    spec = derive(base, ov, name)
+for op, tp, sp in zip(sm.input.outcomes, sm.input.series, sm.input.specs, strict=True):
+    spec, r = summarise(op, tp, sp)
+    name = spec["variant"]
     k = int(spec["fluid"].get("coupling_interval", 1))
-    r = run(sm.params.py, spec, work / name)
     row = {"case": name, "resolution": spec["block"]["nx"], "coupling_interval": k,
            "reynolds": r["reynolds"], "dt": r["dt"], "dt_criterion": r["dt_criterion"],
            "steps": r["steps_planned"], "fluid_steps": r["steps_planned"] * k,
            "outcome": r["outcome"]}
-    if r["outcome"] == "completed":
+    if r["outcome"] == "completed" and "meta" in r:
         meta = r["meta"]
         c = meta["cost_ms"]
         total = sum(c.values())
@@ -96,7 +86,7 @@ for name, ov in cases:
     else:
         row["reason"] = r["reason"]
     if spec["block"]["nx"] == quick and name.startswith("res") and r["outcome"] == "completed":
-        row.update(bench(work / name / "spec.json", k))
+        row.update(bench(Path(sp), k))
     rows.append(row)
 df = pd.DataFrame(rows)
 k1 = df[(df["case"] == f"res{quick}")]
