@@ -15,7 +15,7 @@ configfile: str(ROOT / "config.yaml")
 sys.path.insert(0, str(ROOT))
 from workflow import specs  # noqa: E402
 from workflow.environment import setup_environment, venv_python  # noqa: E402
-from workflow.runs import RunPaths  # noqa: E402
+from workflow.runs import RunPaths, run_inputs  # noqa: E402, F401 - run_inputs: rules
 
 config.update(specs.with_includes(config, ROOT))
 # the schema (workflow/schemas/config.schema.yaml, its family list from the registry) and every

@@ -58,15 +58,10 @@ CH6_BENCH = specs.preset_variants(config, "ch6_coupling_bench", PRESET)
 CH6_EXTREMES = specs.preset_variants(config, "ch6_extremes", PRESET)
 
 
-def probe_inputs(scene, variants):
-    return {"outcomes": PATHS.scene_run_files(scene, variants, "outcome.json"),
-            "series": PATHS.scene_run_files(scene, variants, "outcome_timeseries.csv"),
-            "specs": PATHS.scene_run_files(scene, variants, "spec.json")}
-
 
 rule ch6_coupling_benchmark:
     input:
-        **probe_inputs("ch6_coupling_bench", CH6_BENCH),
+        **PATHS.probe_inputs("ch6_coupling_bench", CH6_BENCH),
     output:
         "results/benchmarks/coupling.csv",
     params:
@@ -83,7 +78,7 @@ rule ch6_coupling_benchmark:
 
 rule ch6_extremes:
     input:
-        **probe_inputs("ch6_extremes", CH6_EXTREMES),
+        **PATHS.probe_inputs("ch6_extremes", CH6_EXTREMES),
     output:
         "results/benchmarks/coupling_extremes.csv",
     log:

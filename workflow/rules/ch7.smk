@@ -20,30 +20,6 @@ CH7_FIDELITY = {"c0.1_f0.015": "ch7_structure/c0.1_f0.015",
                 "c0.01_f0.01": "ch7_rotation/c0.01_d10.s1"}
 
 
-def run_inputs(metas, key="metas"):
-    """Input function: the meta.json files ``metas`` (a list, a path or a function of the
-    wildcards) under ``key``, with the spec.json and snapshots directory of each run (the
-    figure scripts read them, so they are declared inputs) under ``<key>_specs`` and
-    ``<key>_snapshots``."""
-    def inputs(wc):
-        m = metas(wc) if callable(metas) else metas
-        m = [m] if isinstance(m, str) else list(m)
-        return {key: m if key == "metas" else m[0],
-                f"{key}_specs": [str(Path(q).with_name("spec.json")) for q in m],
-                f"{key}_snapshots": [str(Path(q).with_name("snapshots")) for q in m]}
-    return inputs
-# figures: structure-type variant shown by Figs 7-6..7-8, cohesion prefix of the rotation
-# variants of Figs 7-20/7-21, scenes of the final-state figures
-CH7_EVOLUTION = {"06": "c0.1_f0.015", "07": "c0.1_f0.01", "08": "c0.15_f0.01"}
-CH7_ROTATION = {"20": "c0.01_", "21": "c0.015_"}
-CH7_STATES = {"09": "ch7_large", "12": "ch7_confining", "14": "ch7_double",
-              "18": "ch7_rotation", "19": "ch7_elastic"}
-# ch7_fidelity variant -> the quick run it is compared with (issue 6 item 5)
-CH7_FIDELITY = {"c0.1_f0.015": "ch7_structure/c0.1_f0.015",
-                "c0.15_f0.01": "ch7_structure/c0.15_f0.01",
-                "c0.01_f0.01": "ch7_rotation/c0.01_d10.s1"}
-
-
 localrules:
     ch7,
     ch7_fidelity,
