@@ -326,7 +326,7 @@ def write_outcome(out: Path, code: int) -> None:
     failed = out / "FAILED.json"
     cause = json.loads(failed.read_text())["cause"] if code and failed.exists() else ""
     n_broken = ke_max = None
-    if rows.count("\n") > 1:
+    if rows.count("\n") > 1 and code != 2:  # a refused run never stepped: nothing to report
         import pandas as pd
 
         ts = pd.read_csv(done)
