@@ -18,8 +18,10 @@ The driver runs each case as a separate ESyS job:
 ESyS scripts must run under the ``esysparticle`` launcher (an MPI-enabled Python 3 with
 ``esys.lsm`` on its path) started by ``mpirun`` with one rank more than the number of worker
 processes (here 1 master + 1 worker = ``-np 2``); ``--allow-run-as-root`` is needed when running as
-root. Plain ``/usr/bin/python3`` can import ``esys.lsm`` but ``LsmMpi`` then aborts with "wrong
-number of processes". The driver itself needs only the standard library (any python3).
+root. With ``-np 1`` ``LsmMpi`` aborts with "wrong number of processes". (Debian's
+``/usr/bin/python3`` imports ``esys.lsm`` too, which is enough to inspect the API, but the
+simulation scripts were run with ``esysparticle`` under ``mpirun`` only.) The driver itself needs
+only the standard library (any python3).
 
 Cases (all with E = 1, nu = 0.3, C = 0.01, tan_phi = 0.6, discs touching, density 1 from the
 geometry file):
@@ -85,7 +87,7 @@ def write_geo(path, r1, r2):
     with open(path, "w") as f:
         f.write("LSMGeometry 1.2\nBoundingBox -5 -5 0.0 5 5 0.0\nPeriodicBoundaries 0 0 0\n"
                 "Dimension 2D\nBeginParticles\nSimple\n2\n")
-        f.write("0 0 0 %r 0 0\n%r 0 0 %r 1 0\n" % (r1, r1 + r2, r2))
+        f.write(f"0 0 0 {r1!r} 0 0\n{r1 + r2!r} 0 0 {r2!r} 1 0\n")
         f.write("EndParticles\nBeginConnect\n1\n0 1 0\nEndConnect\n")
 
 
@@ -103,10 +105,9 @@ def state(sim):
 
 
 def run_case(case, r1, r2, order):
-    from esys.lsm import LsmMpi, BrittleBeamPrms
+    from esys.lsm import BrittleBeamPrms, LsmMpi
     from esys.lsm.util import Vec3
-    import random
-    geo = "two_disc_%d.geo" % os.getpid()
+    geo = f"two_disc_{os.getpid()}.geo"
     write_geo(geo, r1, r2)
     dt = 0.01
     sim = LsmMpi(numWorkerProcesses=1, mpiDimList=[1, 1, 1])
@@ -120,6 +121,15 @@ def run_case(case, r1, r2, order):
     sim.force2dComputations(True)   # thesis order: last, just before running
     sim.setNumTimeSteps(10 ** 7)
     os.remove(geo)
+    try:
+        res = _measure(sim, Vec3, case, r1, r2, order)
+    finally:
+        sim.exit()   # always: a worker left behind keeps mpirun waiting
+    print("RESULT " + json.dumps(res))
+
+
+def _measure(sim, Vec3, case, r1, r2, order):
+    import random
     k = constants(r1, r2, order)
     r0 = r1 + r2
     res = dict(case=case, r1=r1, r2=r2, order=order, predicted=k)
@@ -164,7 +174,7 @@ def run_case(case, r1, r2, order):
             nsteps = 400
         else:   # bending: opposite spins, equal angular momentum magnitude
             st0 = state(sim)
-            w0 = 0.2
+            w0 = 0.2 if order == "thesis" else 0.6
             i1 = 0.4 * st0[0]["m"] * r1 * r1
             i2 = 0.4 * st0[1]["m"] * r2 * r2
             sim.setParticleAngularVelocity(0, Vec3(0.0, 0.0, -w0 * i2 / (i1 + i2)))
@@ -176,15 +186,15 @@ def run_case(case, r1, r2, order):
         scale_f = scale_t = 0.0
         inertia_ratio = []
         crit = []
-        for it in range(nsteps):
+        for _it in range(nsteps):
             sim.runTimeStep()
             st = state(sim)
             f1m = st[0]["f"]
             bonded = f1m != (0.0, 0.0)
             f1, t1, t2, fn, fs, mb = bond_law(k, r1, r2, prev[0]["x"], prev[1]["x"],
                                               prev[0]["th"], prev[1]["th"], alpha0)
-            if not bonded:
-                break
+            if not bonded and max(abs(f1[0]), abs(f1[1]), abs(t1), abs(t2)) > 1e-12:
+                break   # the law predicts a force but there is none: the bond is gone
             crit.append((criterion(k, fn, fs, mb), prev[1]["th"] - prev[0]["th"], fn, fs, mb))
             i_sph = [0.4 * p["m"] * p["r"] ** 2 for p in st]
             for j, tq in ((0, t1), (1, t2)):
@@ -198,8 +208,8 @@ def run_case(case, r1, r2, order):
             scale_t = max(scale_t, abs(t1), abs(t2))
             prev = st
         res["steps_compared"] = len(crit)
-        res["max_force_error_rel"] = err_f / scale_f if scale_f else None
-        res["max_torque_error_rel_with_I_0.4mr2"] = err_t / scale_t if scale_t else None
+        res["max_force_error_abs"], res["max_force"] = err_f, scale_f
+        res["max_torque_error_abs_with_I_0.4mr2"], res["max_torque"] = err_t, scale_t
         if inertia_ratio:
             res["I_over_m_r2_min"] = min(inertia_ratio)
             res["I_over_m_r2_max"] = max(inertia_ratio)
@@ -210,8 +220,7 @@ def run_case(case, r1, r2, order):
             res["relative_rotation_at_break"] = crit[-1][1]
             res["bending_moment_at_break"] = crit[-1][4]
             res["shear_force_at_break"] = crit[-1][3]
-    sim.exit()
-    print("RESULT " + json.dumps(res))
+    return res
 
 
 # ---------------------------------------------------------------- driver (any python3)
