@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from scenes.registry import BONDED_KEYS, PACKING_KEYS, RUN_KEYS, Family
+from yade_scripts import bonds
 from yade_scripts import controllers as ctl
 from yade_scripts import engines as eng
 from yade_scripts import hooks as hk
@@ -53,6 +54,7 @@ def build_bonded_compression(spec, O, packing) -> dict:
     top = ctl.make_wall(O, (0.5 * w, ymax + t, 0), half, wmat, dynamic=False, axis=1)
     O.engines = eng.bonded_engines(spec["material"]["bond_detection_factor"],
                                    spec["run"]["newton_damping"])
+    bonds.store_run_switches(O, spec)
     O.dt = spec["run"]["dt_factor"] * utils.PWaveTimeStep()
     return {
         # [body id, normal axis, offset from the box centre to its inner face]
@@ -123,30 +125,42 @@ def hooks_viscous_pure_shear(spec, info, O) -> list:
 
 
 def _bonded_setup(spec, O, packing):
-    """Bonded discs (BrittleBeam constants if material.bond_model is brittle_beam), the wall
-    material and the time step: dt_factor x the critical estimate predicted from the packing
-    (brittle_beam) or x YADE's P-wave step (yade_scaled)."""
+    """Bonded discs, the wall material and the time step, by ``material.bond_model``:
+    yade_scaled (YADE's constants; dt_factor x YADE's P-wave step), brittle_beam (ESyS 2D
+    constants) or esys_thesis (ESyS's thesis-order constants and failure check,
+    :mod:`yade_scripts.bonds`); the last two: dt_factor x the critical estimate predicted
+    from the packing. Returns (particle ids, wall material, bond constants for
+    :func:`yade_scripts.bonds.finish_bonding` or None)."""
     from yade import utils
 
     m = spec["material"]
+    model = m.get("bond_model", "yade_scaled")
     eta = m.get("eta_roll")  # None: unlimited moments (YADE default)
+    # esys_thesis: the bonding step must not break a bond on YADE's own constants (ESyS's
+    # are set right after it, and ESyS's first check follows with them)
     bmat = mat.bonded_material(O, m["young"], m["poisson"], m["density"], m["cohesion"],
-                               m["tan_phi"], eta_roll=eta)
+                               m["tan_phi"], eta_roll=eta,
+                               unbreakable_bonding=model == "esys_thesis")
     wmat = mat.wall_material(O, m["young"] * m.get("wall_young_factor", 1.0))
     pids = _particles(O, packing, bmat, m["density"])
     O.engines = eng.bonded_engines(m["bond_detection_factor"], spec["run"]["newton_damping"],
                                    rolling_resistance=m.get("rolling_resistance",
                                                             "all_contacts"),
                                    incremental_moments=eta is not None)
-    beam = m.get("bond_model", "yade_scaled") == "brittle_beam"
-    if beam:
-        crit = tstep.brittle_beam_critical_dt(packing["pos"], packing["radius"], m["density"],
-                                            m["young"], m["poisson"], m["bond_detection_factor"])
+    bonds.store_run_switches(O, spec)
+    if model in ("brittle_beam", "esys_thesis"):
+        crit = (tstep.brittle_beam_critical_dt if model == "brittle_beam"
+                else tstep.esys_thesis_critical_dt)(
+            packing["pos"], packing["radius"], m["density"], m["young"], m["poisson"],
+            m["bond_detection_factor"])
         O.dt = spec["run"]["dt_factor"] * crit
+        consts = {"young": m["young"], "poisson": m["poisson"], "cohesion": m["cohesion"],
+                  "tan_phi": m["tan_phi"]}
+        if model == "esys_thesis":
+            consts["model"] = model
     else:
         O.dt = spec["run"]["dt_factor"] * utils.PWaveTimeStep()
-    consts = ({"young": m["young"], "poisson": m["poisson"], "cohesion": m["cohesion"],
-               "tan_phi": m["tan_phi"]} if beam else None)
+        consts = None
     return pids, wmat, consts
 
 

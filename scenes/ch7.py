@@ -131,14 +131,17 @@ def build_boudinage_pure_shear(spec, O, packing) -> dict:
     pos, rad = packing["pos"], packing["radius"]
     kind = matrix_type(spec)
     tags = disc_tags(spec, pos)
+    model = m.get("bond_model", "brittle_beam")
+    esys = model == "esys_thesis"  # no bond may break in the bonding step on YADE's constants
     bmat = mat.bonded_material(O, m["young"], m["poisson"], m["density"], m["cohesion"],
-                               m["tan_phi"], label="layer")
+                               m["tan_phi"], label="layer", unbreakable_bonding=esys)
     e_young = float(m.get("matrix_young", m["young"]))
     by_tag = {LAYER_TAG: bmat, DUCTILE_TAG: mat.matrix_material(O, m["young"])}
     if kind != "ductile":
         by_tag[ELASTIC_TAG] = mat.bonded_material(O, e_young, m["poisson"], m["density"],
                                                   m["matrix_cohesion"], m["tan_phi"],
-                                                  label="elastic_matrix")
+                                                  label="elastic_matrix",
+                                                  unbreakable_bonding=esys)
     wmat = mat.wall_material(O, m["young"])
     pids = []
     for (x, y), r, tg in zip(pos, rad, tags, strict=True):
@@ -172,10 +175,11 @@ def build_boudinage_pure_shear(spec, O, packing) -> dict:
     # bonds at the first step between layer discs within bond_detection_factor of touching
     # (bonds.finish_bonding resets the factor to 1 after it)
     bonds.set_detection_factor(O, m["bond_detection_factor"])
+    bonds.store_run_switches(O, spec)
     O.dt = scene_dt(spec)
-    beam = m.get("bond_model", "brittle_beam") == "brittle_beam"
+    beam = model in ("brittle_beam", "esys_thesis")  # constants set after the bonding step
     layer_consts = {"young": m["young"], "poisson": m["poisson"], "cohesion": m["cohesion"],
-                    "tan_phi": m["tan_phi"]}
+                    "tan_phi": m["tan_phi"], **({"model": model} if esys else {})}
     # every bond first gets the elastic matrix's constants (interface = matrix bonds); the
     # LayerBonds hook then sets the layer-layer ones (scenes.ch7_matrix)
     consts = ((layer_consts if kind == "ductile" else

@@ -6,8 +6,8 @@
   bond the elastic matrix's BrittleBeam constants (``bond_constants``: the thesis's ``bonded1``,
   matrix-matrix and matrix-layer bonds, "the bonds between the matrix and the layer have the
   same properties as the bonds between the matrix particles"); this hook gives the layer-layer
-  bonds the layer's constants (``bonded2``: E2, C2) through the same
-  :func:`yade_scripts.bonds.set_brittle_beam_bonds` applied to those interactions only, and
+  bonds the layer's constants (``bonded2``: E2, C2) through the same bond-model setter
+  (:func:`yade_scripts.bonds.set_bonds`) applied to those interactions only, and
   re-checks the time step (a stiffer layer lowers the critical step).
 * the elastic setup's translational ``DampingPrms("Damping", 0.01)`` is
   :class:`yade_scripts.hooks.LinearDamping` (force -gamma m v, integrated exactly over
@@ -44,8 +44,9 @@ class LayerBonds:
         t = time.perf_counter()
         lay = self.layer
         sub = [i for i in O.interactions if i.id1 in lay and i.id2 in lay]
-        self.n_set = bonds.set_brittle_beam_bonds(SimpleNamespace(interactions=sub),
-                                                **self.constants)
+        consts = dict(self.constants)  # model: brittle_beam unless esys_thesis
+        self.n_set = bonds.set_bonds(SimpleNamespace(interactions=sub),
+                                     consts.pop("model", "brittle_beam"), **consts)
         self.done = True
         tstep.check_time_step(O)  # ValueError (clear message) if the layer's bonds are too stiff
         self.seconds += time.perf_counter() - t

@@ -318,10 +318,12 @@ def case_rolling_resistance():
     return out
 
 
-def _failing_biaxial(use_raw: tuple) -> tuple:
+def _failing_biaxial(use_raw: tuple, run: dict | None = None,
+                     material: dict | None = None) -> tuple:
     """A smoke biaxial sample at 5x the smoke rate (past its peak, bonds breaking in tension and
     in shear, within 15k steps), bonded, with one recorder per entry of ``use_raw`` (raw memory
-    reader on / off). Returns (controllers, hooks, recorders)."""
+    reader on / off); ``run``/``material``: spec keys overridden. Returns (controllers, hooks,
+    recorders)."""
     import tempfile
     from pathlib import Path as _P
 
@@ -333,6 +335,8 @@ def _failing_biaxial(use_raw: tuple) -> tuple:
     cfg = specs.load_config()
     spec = specs.resolve(cfg, "bonded_calibration_biaxial", "s0.01", "smoke")
     spec["loading"].update({"strain_rate": 1.0e-3, "t0": 0, "t1": 500})
+    spec["run"].update(run or {})
+    spec["material"].update(material or {})
     pk = generate(spec["packing"]["width"], spec["packing"]["height"], spec["packing"]["r_min"],
                   spec["packing"]["r_max"], spec["seed"])
     fam = family("bonded_biaxial")
@@ -416,6 +420,48 @@ def case_raw_fallback():
     out = {"bound": bound, "reason": bad.raw_reason, "steps": steps, "first": first}
     for name, r in (("bad", bad), ("api", api)):
         out[name] = _events(r)
+    return out
+
+
+def case_raw_refusals():
+    """The raw reader refused or crashing, each time on a freshly built smoke biaxial sample:
+    (1) the first layout probe of the process crashes (a segfault in the forked child that
+    runs it): the recorder takes the API path, names the signal, and the run goes on, writing
+    the events of a recorder on the API path from the start; (2) a YADE version other than the
+    validated one; (3) ``run.raw_bond_reads: false`` in the spec (through the family's build);
+    (4) a wrapper that is no Boost.Python instance; then (5) a normal bind, whose wrapper
+    offsets the probe found and checked against YADE's repr addresses."""
+    import ctypes
+
+    from yade_scripts import raw_bonds
+
+    out = {}
+    probe, version = raw_bonds._child_probe, raw_bonds.VALIDATED_YADE
+
+    def crash(*args):
+        ctypes.string_at(8, 8)  # reads address 8: SIGSEGV (in the child only)
+
+    raw_bonds._child_probe = crash
+    ctrls, hooks, (crashed, api) = _failing_biaxial((True, False))
+    raw_bonds._child_probe = probe
+    out["crash_reason"] = crashed.raw_reason
+    steps = int(sys.argv[2]) if len(sys.argv) > 2 else 6000
+    for _ in range(steps):
+        _step(ctrls, hooks)
+        crashed.watch(O.iter, 25)
+        api.watch(O.iter, 25)
+    out["steps"], out["iter"] = steps, O.iter
+    out["crashed"], out["api"] = _events(crashed), _events(api)
+    raw_bonds.VALIDATED_YADE = "2099.01"
+    out["version_reason"] = _failing_biaxial((True,))[2][0].raw_reason
+    raw_bonds.VALIDATED_YADE = version
+    out["switch_reason"] = _failing_biaxial((True,), run={"raw_bond_reads": False})[2][0].raw_reason
+    out["not_boost"] = raw_bonds.refusal([1.5, O.interactions])
+    rec = _failing_biaxial((True,))[2][0]
+    out["ok_reason"] = rec.raw_reason
+    out["layout"] = {k: raw_bonds._LAYOUT[k] for k in ("objects", "holder_ptr")}
+    objs = [o for r, p in zip(rec._refs[:50], rec._phys[:50], strict=True) for o in (r, p)]
+    out["repr_match"] = all(raw_bonds.address(o) == raw_bonds.known_address(o) for o in objs)
     return out
 
 

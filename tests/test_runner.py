@@ -219,6 +219,27 @@ def test_wrong_raw_reads_fall_back_to_the_api_without_a_false_event():
     assert r["bad"] == r["api"]
 
 
+def test_raw_reads_refused_or_crashing_fall_back_to_the_api():
+    """Issue 11 item 6. The raw reader is refused, with a named reason in raw_reason
+    (meta.json bond_scans.reader), for: a segfault of the first layout probe (run in a forked
+    child: the run goes on through the API and writes exactly the events of a recorder on the
+    API path from the start), a YADE version other than the validated 2023.02a, the spec's
+    run.raw_bond_reads false, a wrapper that is not a Boost.Python instance. A normal bind then
+    works, with the wrapper offsets probed and equal to YADE's repr addresses."""
+    from test_dem_materials import run_case
+
+    r = run_case("raw_refusals")
+    assert r["crash_reason"] == "layout probe crashed in a child process (SIGSEGV)"
+    assert r["iter"] == r["steps"] + 1  # the run went on (bonding step + steps)
+    assert len(r["api"]) > 10 and r["crashed"] == r["api"]
+    assert r["version_reason"] == "YADE 2023.02a: raw reads are validated on YADE 2099.01 only"
+    assert r["switch_reason"] == "disabled (run.raw_bond_reads: false)"
+    assert r["not_boost"].startswith("not Boost.Python instances: ['builtins.float'")
+    assert r["ok_reason"] == "raw"
+    assert r["layout"] == {"objects": 40, "holder_ptr": 16}  # CPython 3.11 + boost.python
+    assert r["repr_match"]
+
+
 def test_bond_remade_after_a_tensile_break_is_not_missed():
     """Two bonded discs pulled apart until the bond breaks in tension, then pushed back into
     contact before any scan: the same interaction is real again with a new, cohesionless phys.

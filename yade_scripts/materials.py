@@ -15,9 +15,13 @@ from __future__ import annotations
 
 import math
 
+# cohesion (stress units) of the material while bonds are made with unbreakable_bonding
+BONDING_COHESION = 1.0e100
+
 
 def bonded_material(O, young: float, poisson: float, density: float, cohesion: float,
-                    tan_phi: float, label: str = "bonded", eta_roll: float | None = None):
+                    tan_phi: float, label: str = "bonded", eta_roll: float | None = None,
+                    unbreakable_bonding: bool = False):
     """Append a cohesive CohFrictMat; ``cohesion`` is the micro cohesion C (stress units).
 
     Normal (tensile) strength C / tan(phi), as ESyS's BrittleBeam in 2D (F_n,max = pi C/tan phi).
@@ -25,16 +29,23 @@ def bonded_material(O, young: float, poisson: float, density: float, cohesion: f
     moments of every contact, bonds included, limited plastically to eta_roll min(r1, r2) |Fn|
     (YADE applies it correctly only with the incremental moment form: :func:`bonded_engines`
     ``incremental_moments``); None keeps YADE's default -1 (elastic, unlimited).
+    ``unbreakable_bonding``: the material's cohesion is :data:`BONDING_COHESION` instead, so
+    that no bond breaks in the bonding step on YADE's own constants (the bond model then sets
+    every bond's strengths itself: ``esys_thesis``); ``cohesion`` is then unused here.
     Returns the material id.
     """
     from yade.wrapper import CohFrictMat
 
     extra = {} if eta_roll is None else {"etaRoll": float(eta_roll), "etaTwist": float(eta_roll)}
+    if unbreakable_bonding:
+        cohesion, tan_phi_coh = BONDING_COHESION, 1.0
+    else:
+        tan_phi_coh = tan_phi
     return O.materials.append(
         CohFrictMat(
             young=young, poisson=poisson, density=density,
             frictionAngle=math.atan(tan_phi), isCohesive=True,
-            normalCohesion=cohesion / max(tan_phi, 1e-12), shearCohesion=cohesion,
+            normalCohesion=cohesion / max(tan_phi_coh, 1e-12), shearCohesion=cohesion,
             momentRotationLaw=True, fragile=True, alphaKr=1.0, alphaKtw=1.0, label=label,
             **extra,
         )

@@ -15,38 +15,68 @@ never assumed):
   (a tensile break resets both: ``InteractionContainer::requestErase``), and ``phys`` must still
   be the bond's own object (a pair that broke in tension and touched again later has a new,
   cohesionless phys: through the API that bond looks intact to a scan that comes later);
-- the bond's own CohFrictPhys ``cohesionBroken`` byte (a shear break sets it).
+- the bond's own CohFrictPhys ``cohesionBroken`` byte (a shear break sets it);
+- with ``forces=True`` (the ESyS failure check of ``material.bond_model: esys_thesis``,
+  :mod:`dem_kernels.bond_failure`): the phys's ``normalForce``, ``shearForce`` and
+  ``moment_bending`` (Vector3r), ``normalAdhesion``, ``shearAdhesion``, ``kn`` and ``kr``
+  (Real), and the geom's ``normal`` (Vector3r).
+
+Refused outright (the recorder then uses the API, ``raw_reason`` says why): another
+interpreter or platform, a debug CPython, a YADE version other than :data:`VALIDATED_YADE`
+(the one the layout was validated on), and any wrapper that is not a Boost.Python instance.
 
 The C++ object behind a Python wrapper is found through boost.python's instance layout
-(``instance::objects`` -> ``pointer_holder`` -> ``shared_ptr`` -> pointer). The field offsets
-are found at bind time: the geom/phys pointers by matching the pointer values of the
-interaction's own ``geom``/``phys`` wrappers, ``cohesionBroken`` by setting it on one bond
-from Python and back (the one byte that changes). Then every bond is read both ways and must
-agree. Anything unexpected (another interpreter or platform, a layout that does not match,
-a disagreement) makes :func:`bind` return ``None`` with the reason, and the recorder falls back
-to the API path. Memory safety: the recorder holds a Python reference (a ``shared_ptr``) to
-every Interaction and phys object whose address is read, for as long as the address is used;
-all reads happen between steps (YADE idle).
+(``instance::objects`` -> ``pointer_holder`` -> ``shared_ptr`` -> pointer). Those two wrapper
+offsets are probed too: YADE's ``repr`` of every Serializable names the C++ object's address
+(``<CohFrictPhys instance at 0x...>``), an independent known value; the probe looks for the
+holder pointer among the words of the Python object that point back into it, and for the
+address among the words of that holder (it reads nothing outside the wrapper's own memory).
+The field offsets are found at bind time: the geom/phys pointers by matching the pointer
+values of the interaction's own ``geom``/``phys`` wrappers, ``cohesionBroken`` by setting it on
+one bond from Python and back (the one byte that changes), every other field by writing a
+sentinel value through the API and finding its bytes (then restoring the old value). Then every
+bond is read both ways and must agree. The first probe of a process runs in a forked child
+(:func:`_in_child`): a crash there (a layout unlike the expected one can make a read fault)
+kills only the child, and the recorder takes the API path with the signal in ``raw_reason``;
+later binds reuse the child's offsets and only re-check them against the API. Anything
+unexpected makes :func:`bind` return ``None`` with the reason. Memory safety: the recorder
+holds a Python reference (a ``shared_ptr``) to every Interaction and phys object whose address
+is read, for as long as the address is used; all reads happen between steps (YADE idle).
 """
 
 from __future__ import annotations
 
 import ctypes
+import json
+import os
 import platform
+import re
+import select
+import signal
+import struct
 import sys
+import time
 from operator import attrgetter
 
 import numpy as np
 from numba import njit, types
 from numba.extending import intrinsic
 
-# CPython 3.x, non-debug build: PyObject_VAR_HEAD (refcount, type, size) + dict + weakrefs,
-# then boost::python::objects::instance::objects (the first instance_holder)
-_OBJECTS_OFFSET = 40
-# pointer_holder<shared_ptr<T>, T>: vtable pointer, instance_holder::m_next, then shared_ptr px
-_HOLDER_PTR_OFFSET = 16
+from dem_kernels.bond_failure import esys_breaks
+
+# the YADE version whose object layout the raw reads were validated on (issue 11 item 6)
+VALIDATED_YADE = "2023.02a"
 _SCAN_INTERACTION = 512  # bytes searched for the geom/phys pointers in an Interaction
-_SCAN_PHYS = 512  # bytes compared before/after toggling cohesionBroken
+_SCAN_PHYS = 512  # bytes compared before/after toggling cohesionBroken / writing a sentinel
+_SCAN_GEOM = 512
+_CHILD_TIMEOUT_S = 120.0
+# Vector3r / Real fields of the ESyS check (phys, then the geom's normal), in the kernel's order
+PHYS_VECTORS = ("normalForce", "shearForce", "moment_bending")
+PHYS_REALS = ("normalAdhesion", "shearAdhesion", "kn", "kr")
+GEOM_VECTORS = ("normal",)
+
+# offsets found by the first successful probe of this process (then only re-checked)
+_LAYOUT: dict | None = None
 
 
 @intrinsic
@@ -71,6 +101,17 @@ def _load_u8(typingctx, addr):
     return types.uint8(types.int64), codegen
 
 
+@intrinsic
+def _load_f64(typingctx, addr):
+    """The double at integer address ``addr``."""
+    from llvmlite import ir
+
+    def codegen(context, builder, sig, args):
+        return builder.load(builder.inttoptr(args[0], ir.DoubleType().as_pointer()))
+
+    return types.float64(types.int64), codegen
+
+
 @njit(cache=True)
 def _gone(inter_addr, phys_addr, off_geom, off_phys, off_coh, out):
     """Indices k of bonds that are no longer intact: interaction address 0 (no interaction),
@@ -88,12 +129,160 @@ def _gone(inter_addr, phys_addr, off_geom, off_phys, off_coh, out):
     return n
 
 
+@njit(cache=True)
+def _vec_dot(a, b):
+    return _load_f64(a) * _load_f64(b) + _load_f64(a + 8) * _load_f64(b + 8) \
+        + _load_f64(a + 16) * _load_f64(b + 16)
+
+
+@njit(cache=True)
+def _vec_norm(a):
+    return np.sqrt(_vec_dot(a, a))
+
+
+@njit(cache=True)
+def _bond_loads(a, p, off_geom, fo):
+    """(tensile normal force, |shear force|, |bending moment|, Fn_max, Fs_max, kn, kr) of the
+    intact bond with interaction ``a`` and phys ``p``; ``fo`` the field offsets (normalForce,
+    shearForce, moment_bending, normalAdhesion, shearAdhesion, kn, kr, geom normal)."""
+    g = np.int64(_load_u64(a + off_geom))
+    fn_t = -_vec_dot(p + fo[0], g + fo[7])  # YADE: normalForce = Fn normal, Fn > 0 compression
+    return (fn_t, _vec_norm(p + fo[1]), _vec_norm(p + fo[2]), _load_f64(p + fo[3]),
+            _load_f64(p + fo[4]), _load_f64(p + fo[5]), _load_f64(p + fo[6]))
+
+
+@njit(cache=True)
+def _scan_esys(inter_addr, phys_addr, off_geom, off_phys, off_coh, fo, bend_factor, out, fail):
+    """As :func:`_gone` (indices to ``out``, count returned first), and, among the intact
+    bonds, those failing ESyS's criterion (:func:`dem_kernels.bond_failure.esys_breaks`) on
+    the loads YADE computed in the last step (indices to ``fail``, count returned second).
+    M_b,max = bend_factor sqrt(kr / kn) F_n,max (:func:`yade_scripts.bonds.esys_bending_strength`).
+    """
+    n = 0
+    m = 0
+    for k in range(inter_addr.shape[0]):
+        a = inter_addr[k]
+        p = phys_addr[k]
+        if (a == 0 or _load_u64(a + off_geom) == 0 or _load_u64(a + off_phys) != p
+                or _load_u8(p + off_coh) != 0):
+            out[n] = k
+            n += 1
+            continue
+        fn_t, fs, mb, fn_max, fs_max, kn, kr = _bond_loads(a, p, off_geom, fo)
+        mb_max = bend_factor * np.sqrt(kr / kn) * fn_max if kn > 0.0 else 0.0
+        if esys_breaks(fn_t, fs, mb, fn_max, fs_max, mb_max):
+            fail[m] = k
+            m += 1
+    return n, m
+
+
+N_FIELDS = 16  # normalForce, shearForce, moment_bending (3 each), 4 Reals, geom normal (3)
+
+
+@njit(cache=True)
+def _read_fields(inter_addr, phys_addr, off_geom, fo, out):
+    """Rows of the :data:`N_FIELDS` doubles the ESyS check reads, per bond whose interaction
+    is real (else NaN), in the order of :data:`PHYS_VECTORS`, :data:`PHYS_REALS`,
+    :data:`GEOM_VECTORS`: for the exact cross-check against the API."""
+    for k in range(inter_addr.shape[0]):
+        a = inter_addr[k]
+        if a == 0 or _load_u64(a + off_geom) == 0:
+            for j in range(N_FIELDS):
+                out[k, j] = np.nan
+            continue
+        p = phys_addr[k]
+        g = np.int64(_load_u64(a + off_geom))
+        for v in range(3):
+            for c in range(3):
+                out[k, 3 * v + c] = _load_f64(p + fo[v] + 8 * c)
+        for r in range(4):
+            out[k, 9 + r] = _load_f64(p + fo[3 + r])
+        for c in range(3):
+            out[k, 13 + c] = _load_f64(g + fo[7] + 8 * c)
+
+
+def yade_version() -> str | None:
+    """The running YADE's version (``yade.config.version``), None if YADE is not loaded."""
+    yade = sys.modules.get("yade")
+    if yade is None:
+        return None
+    cfg = getattr(yade, "config", None)
+    return str(getattr(cfg, "version", None) or getattr(yade, "version", None) or "") or None
+
+
+def _boost_instance(cls) -> bool:
+    """``cls`` is a Boost.Python extension class: its metaclass is Boost.Python.class and its
+    MRO holds Boost.Python.instance."""
+    meta = type(cls)
+    return (meta.__module__ == "Boost.Python" and meta.__name__ == "class"
+            and any(c.__module__ == "Boost.Python" and c.__name__ == "instance"
+                    for c in cls.__mro__))
+
+
+def refusal(objs) -> str | None:
+    """Why the raw reads must not be used for wrappers ``objs`` here, or None."""
+    if sys.implementation.name != "cpython" or platform.machine() not in ("x86_64", "AMD64"):
+        return (f"raw reads need CPython on x86-64 (have {sys.implementation.name}, "
+                f"{platform.machine()})")
+    if hasattr(sys, "gettotalrefcount"):
+        return "raw reads need a non-debug CPython build"
+    have = yade_version()
+    if have != VALIDATED_YADE:
+        return f"YADE {have}: raw reads are validated on YADE {VALIDATED_YADE} only"
+    bad = sorted({f"{c.__module__}.{c.__name__}" for c in {type(o) for o in objs}
+                  if not _boost_instance(c)})
+    if bad:
+        return f"not Boost.Python instances: {bad[:3]}"
+    return None
+
+
+_REPR_ADDRESS = re.compile(r" instance at (0x[0-9a-fA-F]+)>$")
+
+
+def known_address(obj) -> int:
+    """The C++ address YADE's repr names (``<Class instance at 0x...>``); ValueError if none."""
+    m = _REPR_ADDRESS.search(repr(obj))
+    if not m:
+        raise ValueError(f"{type(obj).__name__}'s repr names no address")
+    return int(m.group(1), 16)
+
+
+def _u64(addr: int) -> int:
+    return ctypes.c_uint64.from_address(addr).value
+
+
+def _probe_wrapper(objs) -> tuple[int, int]:
+    """(offset of ``instance::objects`` in the wrapper, offset of the held pointer in the
+    holder), the same for every wrapper in ``objs`` and giving each one's known address. Reads
+    only the words of each Python object (the holder of YADE's shared_ptr wrappers lives in the
+    instance's own storage; a holder elsewhere is not followed)."""
+    found = None
+    for obj in objs:
+        base, size = id(obj), obj.__sizeof__()
+        target = known_address(obj)
+        pairs = set()
+        for o1 in range(16, size - 7, 8):
+            holder = _u64(base + o1)
+            if not base <= holder < base + size - 7:
+                continue  # the objects pointer points into the instance itself
+            for o2 in range(0, base + size - 7 - holder, 8):
+                if _u64(holder + o2) == target:
+                    pairs.add((o1, o2))
+        found = pairs if found is None else found & pairs
+    if not found or len(found) != 1:
+        raise ValueError(f"wrapper offsets {sorted(found or ())} (need exactly one pair)")
+    return found.pop()
+
+
 def address(obj) -> int:
-    """Address of the C++ object held by a boost.python wrapper (YADE's shared_ptr holders)."""
-    holder = ctypes.c_uint64.from_address(id(obj) + _OBJECTS_OFFSET).value
+    """Address of the C++ object held by a boost.python wrapper (YADE's shared_ptr holders),
+    through the probed wrapper offsets (:func:`bind` probes them first)."""
+    if _LAYOUT is None:
+        raise ValueError("wrapper layout not probed yet")
+    holder = _u64(id(obj) + _LAYOUT["objects"])
     if not holder:
         raise ValueError(f"{type(obj).__name__} wrapper holds no C++ object")
-    return ctypes.c_uint64.from_address(holder + _HOLDER_PTR_OFFSET).value
+    return _u64(holder + _LAYOUT["holder_ptr"])
 
 
 def _words(addr: int, nbytes: int) -> np.ndarray:
@@ -106,13 +295,18 @@ def _bytes(addr: int, nbytes: int) -> np.ndarray:
 
 class RawBondReader:
     """Addresses and field offsets for a list of bonds (held Interaction and phys wrappers, in
-    the recorder's order); :meth:`gone` gives the indices of the bonds broken so far."""
+    the recorder's order); :meth:`gone` gives the indices of the bonds broken so far,
+    :meth:`scan` (``forces``) also those failing the ESyS criterion."""
 
-    def __init__(self, inter_addr, phys_addr, off_geom, off_phys, off_coh):
+    def __init__(self, inter_addr, phys_addr, off_geom, off_phys, off_coh, forces=None,
+                 bend_factor: float = 0.0):
         self.inter_addr = np.asarray(inter_addr, np.int64)
         self.phys_addr = np.asarray(phys_addr, np.int64)
         self.offsets = (int(off_geom), int(off_phys), int(off_coh))
+        self.force_offsets = None if forces is None else np.asarray(forces, np.int64)
+        self.bend_factor = float(bend_factor)
         self._out = np.zeros(len(self.inter_addr), np.int64)
+        self._fail = np.zeros(len(self.inter_addr), np.int64)
 
     def __len__(self) -> int:
         return len(self.inter_addr)
@@ -123,11 +317,30 @@ class RawBondReader:
         n = _gone(self.inter_addr, self.phys_addr, *self.offsets, self._out)
         return self._out[:n]
 
+    def scan(self) -> tuple[np.ndarray, np.ndarray]:
+        """(gone, failing): as :meth:`gone`, and the intact bonds whose loads fail the ESyS
+        criterion (views, valid until the next call). Needs the force offsets."""
+        n, m = _scan_esys(self.inter_addr, self.phys_addr, *self.offsets, self.force_offsets,
+                          self.bend_factor, self._out, self._fail)
+        return self._out[:n], self._fail[:m]
+
+    def fields(self) -> np.ndarray:
+        """(n, :data:`N_FIELDS`) the doubles the ESyS check reads (NaN where not real)."""
+        out = np.empty((len(self.inter_addr), N_FIELDS))
+        _read_fields(self.inter_addr, self.phys_addr, self.offsets[0], self.force_offsets, out)
+        return out
+
+    def reorder(self, order: np.ndarray) -> None:
+        """Put the bonds in ``order`` (the recorder reorders its references alike)."""
+        self.inter_addr = self.inter_addr[order]
+        self.phys_addr = self.phys_addr[order]
+
     def keep(self, mask: np.ndarray) -> None:
         """Drop the bonds where ``mask`` is false (the recorder drops their references too)."""
         self.inter_addr = self.inter_addr[mask]
         self.phys_addr = self.phys_addr[mask]
         self._out = self._out[: len(self.inter_addr)]
+        self._fail = self._fail[: len(self.inter_addr)]
 
 
 def _interaction_offsets(inters) -> tuple[int, int]:
@@ -168,20 +381,163 @@ def _cohesion_offset(phys) -> int:
     return int(diff[0])
 
 
-def bind(refs: list, phys: list) -> tuple[RawBondReader | None, str]:
+def _field_offset(obj, name: str, vector: bool, window: int, salt: int) -> int:
+    """Byte offset of the Real (or Vector3r) attribute ``name`` in ``obj``'s C++ object: a
+    sentinel written through the API must appear at exactly one place, and only those bytes
+    may change; the old value is written back and must restore the bytes exactly."""
+    a = address(obj)
+    old = getattr(obj, name)
+    vals = [1.0e-7 * (1 + salt) * (1.0 + 0.123456789 * j) + 0.987654321 for j in range(3)]
+    sentinel = tuple(vals) if vector else vals[0]
+    pattern = struct.pack("<3d", *vals) if vector else struct.pack("<d", vals[0])
+    before = _bytes(a, window)
+    setattr(obj, name, sentinel)
+    try:
+        after = _bytes(a, window)
+    finally:
+        setattr(obj, name, old)
+    raw = after.tobytes()
+    hits = [m.start() for m in re.finditer(re.escape(pattern), raw)]
+    diff = np.flatnonzero(before != after)
+    if len(hits) != 1 or hits[0] % 8 or (len(diff) and (diff.min() < hits[0] or
+                                                          diff.max() >= hits[0] + len(pattern))):
+        raise ValueError(f"{type(obj).__name__}.{name}: sentinel found at {hits[:3]}, "
+                         f"{len(diff)} bytes changed")
+    if not np.array_equal(_bytes(a, window), before):
+        raise ValueError(f"{type(obj).__name__}.{name} not restored")
+    return hits[0]
+
+
+def _force_offsets(phys_probes, geom_probes) -> list[int]:
+    """Offsets of :data:`PHYS_VECTORS`, :data:`PHYS_REALS` (phys) and :data:`GEOM_VECTORS`
+    (geom), equal over every probe object."""
+    out = []
+    for objs, names, vec, window in ((phys_probes, PHYS_VECTORS, True, _SCAN_PHYS),
+                                     (phys_probes, PHYS_REALS, False, _SCAN_PHYS),
+                                     (geom_probes, GEOM_VECTORS, True, _SCAN_GEOM)):
+        for name in names:
+            offs = {_field_offset(o, name, vec, window, k) for k, o in enumerate(objs)}
+            if len(offs) != 1:
+                raise ValueError(f"{name} at different offsets {sorted(offs)}")
+            out.append(offs.pop())
+    return out
+
+
+def _probe_layout(refs: list, phys: list, probes: list, forces: bool) -> dict:
+    """Every offset the raw reads use, from the bonds ``probes`` (indices of intact bonds).
+    Leaves no value changed. (Runs in a forked child the first time: :func:`_in_child`.)"""
+    global _LAYOUT
+    objs = [o for k in probes for o in (refs[k], phys[k], refs[k].geom)]
+    o1, o2 = _probe_wrapper(objs)
+    _LAYOUT = {"objects": o1, "holder_ptr": o2}  # address() works from here on
+    lay = dict(_LAYOUT)
+    lay["geom"], lay["phys"] = _interaction_offsets([refs[k] for k in probes])
+    lay["coh"] = _cohesion_offset(phys[probes[0]])
+    if forces:
+        pr = probes[:4]
+        lay["forces"] = _force_offsets([phys[k] for k in pr], [refs[k].geom for k in pr])
+    return lay
+
+
+def _signal_name(sig: int) -> str:
+    try:
+        return signal.Signals(sig).name
+    except ValueError:
+        return f"signal {sig}"
+
+
+def _in_child(fn, *args, timeout: float = _CHILD_TIMEOUT_S) -> tuple[dict | None, str]:
+    """``fn(*args)`` (a JSON-able dict) computed in a forked copy of this process: (result,
+    "") or (None, why) if the child crashed, failed or hung (then it is killed). The parent's
+    memory is never read by the child's mistakes, nor written by its probes."""
+    rfd, wfd = os.pipe()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    pid = os.fork()
+    if pid == 0:  # child: no Python-level exit (atexit, buffered files of the parent)
+        code = 0
+        try:
+            os.close(rfd)
+            try:
+                payload = {"ok": fn(*args)}
+            except (ValueError, TypeError, AttributeError, OverflowError) as exc:
+                payload = {"error": str(exc)}
+            os.write(wfd, json.dumps(payload).encode())
+        except BaseException:  # noqa: BLE001 - anything else: report by the exit code
+            code = 3
+        finally:
+            os._exit(code)
+    os.close(wfd)
+    chunks, deadline = [], time.monotonic() + timeout
+    try:
+        while True:
+            left = deadline - time.monotonic()
+            if left <= 0 or not select.select([rfd], [], [], left)[0]:
+                os.kill(pid, signal.SIGKILL)  # our own child, by its id
+                os.waitpid(pid, 0)
+                return None, f"layout probe in a child process hung (> {timeout:.0f} s)"
+            chunk = os.read(rfd, 65536)
+            if not chunk:
+                break
+            chunks.append(chunk)
+    finally:
+        os.close(rfd)
+    _, status = os.waitpid(pid, 0)
+    if os.WIFSIGNALED(status):
+        return None, ("layout probe crashed in a child process "
+                      f"({_signal_name(os.WTERMSIG(status))})")
+    if os.WEXITSTATUS(status) != 0 or not chunks:
+        return None, f"layout probe in a child process failed (exit {os.WEXITSTATUS(status)})"
+    payload = json.loads(b"".join(chunks))
+    if "error" in payload:
+        return None, f"layout probe failed: {payload['error']}"
+    return payload["ok"], ""
+
+
+def _child_probe(refs, phys, probes, forces, real, bend_factor):
+    """The child's whole first bind: probe, then read every bond once and cross-check it
+    with the API (so the parent's identical reads are known not to fault)."""
+    lay = _probe_layout(refs, phys, probes, forces)
+    reader, why = _reader(refs, phys, lay, real, forces, bend_factor)
+    if why:
+        raise ValueError(why)
+    return lay
+
+
+def _reader(refs, phys, lay, real, forces, bend_factor):
+    """A reader on layout ``lay``, checked: (reader, "") or (None, why)."""
+    realset = set(real)
+    inter_addr = [address(r) if k in realset else 0 for k, r in enumerate(refs)]
+    phys_addr = [address(p) if k in realset else 0 for k, p in enumerate(phys)]
+    for k in real[:: max(1, len(real) // 16)][:16]:  # the interaction really holds this phys
+        if _words(inter_addr[k] + lay["phys"], 8)[0] != phys_addr[k]:
+            return None, "an interaction's phys pointer is not its bond's phys object"
+    for k in real[:: max(1, len(real) // 16)][:16]:  # the wrappers' known addresses
+        if inter_addr[k] != known_address(refs[k]) or phys_addr[k] != known_address(phys[k]):
+            return None, "a wrapper's address is not the one YADE's repr names"
+    reader = RawBondReader(inter_addr, phys_addr, lay["geom"], lay["phys"], lay["coh"],
+                           lay.get("forces") if forces else None, bend_factor)
+    why = verify(reader, refs, phys)
+    return (reader, "") if why is None else (None, why)
+
+
+def bind(refs: list, phys: list, forces: bool = False, bend_factor: float = 0.0,
+         child: bool = True) -> tuple[RawBondReader | None, str]:
     """A reader for the bonds (Interaction wrappers ``refs``, their CohFrictPhys ``phys``, both
-    held by the caller), or ``(None, reason)`` if the raw path cannot be trusted here. Every
-    bond is read both ways (memory and API) before the reader is returned."""
-    if sys.implementation.name != "cpython" or platform.machine() not in ("x86_64", "AMD64"):
-        return None, f"raw reads need CPython on x86-64 (have {sys.implementation.name}, " \
-                     f"{platform.machine()})"
-    if hasattr(sys, "gettotalrefcount"):
-        return None, "raw reads need a non-debug CPython build"
+    held by the caller), or ``(None, reason)`` if the raw path cannot be trusted here.
+    ``forces``: also read the loads and strengths for the ESyS check (``bend_factor``: see
+    :func:`_scan_esys`). The first probe of the process runs in a forked child (``child``);
+    every bond is read both ways (memory and API) before the reader is returned."""
+    global _LAYOUT
     if not refs:
         return None, "no bonds"
     try:
         # bonds already gone (no interaction, or not real) get address 0: gone at once
         real = [k for k, r in enumerate(refs) if getattr(r, "isReal", False)]
+        why = refusal([refs[k] for k in real] + [phys[k] for k in real]
+                      + [refs[k].geom for k in real[:16]])
+        if why:
+            return None, why
         kinds = {type(phys[k]).__name__ for k in real}
         if kinds - {"CohFrictPhys"}:
             return None, f"raw reads know CohFrictPhys bonds only (have {sorted(kinds)})"
@@ -189,19 +545,20 @@ def bind(refs: list, phys: list) -> tuple[RawBondReader | None, str]:
         if not intact:
             return None, "no intact bond to probe the layout"
         probes = intact[:: max(1, len(intact) // 16)][:16]
-        off_geom, off_phys = _interaction_offsets([refs[k] for k in probes])
-        off_coh = _cohesion_offset(phys[intact[0]])
-        realset = set(real)
-        inter_addr = [address(r) if k in realset else 0 for k, r in enumerate(refs)]
-        phys_addr = [address(p) if k in realset else 0 for k, p in enumerate(phys)]
-        for k in probes:  # the interaction really holds this phys object
-            if _words(inter_addr[k] + off_phys, 8)[0] != phys_addr[k]:
-                return None, "an interaction's phys pointer is not its bond's phys object"
+        lay = _LAYOUT
+        if lay is None or "coh" not in lay or (forces and "forces" not in lay):
+            # not probed yet in this process (or not the loads): probe, in a child first
+            if child:
+                lay, why = _in_child(_child_probe, refs, phys, probes, forces, real,
+                                     bend_factor)
+                if lay is None:
+                    return None, why
+                _LAYOUT = lay
+            else:
+                _LAYOUT = lay = _probe_layout(refs, phys, probes, forces)
+        return _reader(refs, phys, lay, real, forces, bend_factor)
     except (ValueError, TypeError, AttributeError, OverflowError) as exc:
         return None, f"layout probe failed: {exc}"
-    reader = RawBondReader(inter_addr, phys_addr, off_geom, off_phys, off_coh)
-    why = verify(reader, refs, phys)
-    return (reader, "") if why is None else (None, why)
 
 
 IS_REAL = attrgetter("isReal")  # the API reads (also the recorder's API path)
@@ -222,10 +579,39 @@ def api_broken(ref, phys, phys_addr: int) -> bool:
             or (ref.phys is not None and address(ref.phys) != phys_addr))
 
 
+def api_fields(refs: list, phys: list, idx=None) -> np.ndarray:
+    """(n, :data:`N_FIELDS`) the same doubles as :meth:`RawBondReader.fields`, through the API
+    (NaN where not real), for the bonds ``idx`` (default all)."""
+    idx = range(len(refs)) if idx is None else idx
+    out = np.full((len(idx), N_FIELDS), np.nan)
+    for j, k in enumerate(idx):
+        r, p = refs[k], phys[k]
+        if not r.isReal:
+            continue
+        g = r.geom
+        row = [c for name in PHYS_VECTORS for c in getattr(p, name)]
+        row += [getattr(p, name) for name in PHYS_REALS]
+        row += [c for name in GEOM_VECTORS for c in getattr(g, name)]
+        out[j] = row
+    return out
+
+
+def loads(fields: np.ndarray) -> tuple[np.ndarray, ...]:
+    """(fn_t, fs, mb, fn_max, fs_max, kn, kr) from :func:`api_fields`-style rows, computed as
+    the raw kernel computes them (fn_t = -normalForce . normal: YADE's normalForce is
+    Fn normal with Fn > 0 in compression)."""
+    f = np.asarray(fields, float)
+    fn_t = -(f[:, 0] * f[:, 13] + f[:, 1] * f[:, 14] + f[:, 2] * f[:, 15])
+    fs = np.sqrt(f[:, 3] ** 2 + f[:, 4] ** 2 + f[:, 5] ** 2)
+    mb = np.sqrt(f[:, 6] ** 2 + f[:, 7] ** 2 + f[:, 8] ** 2)
+    return fn_t, fs, mb, f[:, 9], f[:, 10], f[:, 11], f[:, 12]
+
+
 def verify(reader: RawBondReader, refs: list, phys: list) -> str | None:
     """None if the raw reads equal the API's for every bond, else the disagreement. (The
     whole list is read through the API for real-ness and cohesionBroken; the few bonds the
-    raw scan alone calls broken must have had their phys remade.)"""
+    raw scan alone calls broken must have had their phys remade. With force offsets, the
+    loads and strengths of every intact bond must be the same doubles both ways.)"""
     raw, api = reader.gone().copy(), api_gone(refs, phys)
     missed = np.setdiff1d(api, raw)
     extra = [int(k) for k in np.setdiff1d(raw, api)
@@ -233,4 +619,13 @@ def verify(reader: RawBondReader, refs: list, phys: list) -> str | None:
     if len(reader) != len(refs) or len(missed) or extra:
         return (f"raw and API bond states disagree ({len(raw)} vs {len(api)} broken; raw only "
                 f"{extra[:3]}, API only {missed[:3].tolist()})")
+    if reader.force_offsets is not None:
+        intact = np.setdiff1d(np.arange(len(refs)), raw)
+        mem = reader.fields()[intact]
+        ref = api_fields(refs, phys, intact)
+        bad = np.flatnonzero(~((mem == ref) | (np.isnan(mem) & np.isnan(ref))).all(axis=1))
+        if len(bad):
+            k = int(intact[bad[0]])
+            return (f"raw and API bond loads disagree on {len(bad)} bonds (bond {k}: "
+                    f"{mem[bad[0]].tolist()} vs {ref[bad[0]].tolist()})")
     return None

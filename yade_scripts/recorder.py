@@ -22,11 +22,11 @@ from pathlib import Path
 
 import numpy as np
 
-from yade_scripts import raw_bonds
+from dem_kernels.bond_failure import esys_breaks, esys_failing
+from yade_scripts import bonds, raw_bonds
 
 _IS_REAL, _COH_BROKEN = raw_bonds.IS_REAL, raw_bonds.COH_BROKEN
-
-
+RAW_SWITCH, scene_switch = bonds.RAW_SWITCH, bonds.scene_switch
 def _getter(obj, name: str, fallback):
     """The property's own getter of ``obj``'s class (boost.python function): mapping it over
     held references skips the attribute lookup, 10-15 % cheaper per bond than attrgetter
@@ -96,6 +96,8 @@ class Recorder:
         self.ejected: dict[int, int] = {}  # particle id -> step found thrown off (guards)
         # raw memory reads of the bond states (exact per-step scan); None -> the API path
         self.use_raw, self._raw, self.raw_reason, self.n_verified = True, None, "not bound", 0
+        # ESyS failure check (bonds.esys_check_on): bonds it broke (YADE's own breaks aside)
+        self.esys, self.n_esys_breaks = False, 0
         self.ts_path = self.work / "timeseries.csv"
         self.ev_path = self.work / "events.csv"
         self.ts_cols = ["step", "time"]
@@ -151,6 +153,8 @@ class Recorder:
         self._refs = [inter[int(i), int(j)] if inter.has(int(i), int(j)) else _GONE
                       for i, j in self.bonds[self._idx]]
         self._phys = [r.phys if r.isReal else _GONE for r in self._refs]
+        # material.bond_model esys_thesis: ESyS's combined failure check after every step
+        self.esys = bonds.esys_check_on(O)
         self._bind_raw()
         # direct getters only when every held object is of the first one's class (a _GONE
         # stand-in or another phys class falls back to attrgetter)
@@ -175,27 +179,30 @@ class Recorder:
         self._pending, self._tokens = False, self.SHEAR_BURST
 
     def _bind_raw(self) -> None:
-        """Order the held references by the Interaction's address (the raw scan then walks
-        memory forwards: 0.40-0.49 vs 0.51-0.65 ms per step at 51k bonds) and bind the raw
-        reader, or record why not (``raw_reason``, in meta.json)."""
+        """Bind the raw reader, or record why not (``raw_reason``, in meta.json), and order
+        the held references by the Interaction's address (the raw scan then walks memory
+        forwards: 0.40-0.49 vs 0.51-0.65 ms per step at 51k bonds). Off with ``use_raw``
+        false or the scene's ``run.raw_bond_reads`` false (:func:`store_run_switches`)."""
         self._raw = None
         if not self.use_raw:
             self.raw_reason = "disabled"
             return
+        if not scene_switch(self.O, RAW_SWITCH):
+            self.raw_reason = "disabled (run.raw_bond_reads: false)"
+            return
         if not self._refs:
             self.raw_reason = "no bonds"
             return
-        try:
-            keys = [raw_bonds.address(r) if r is not _GONE else 0 for r in self._refs]
-        except (ValueError, TypeError, OverflowError) as exc:
-            self.raw_reason = f"layout probe failed: {exc}"
+        self._raw, why = raw_bonds.bind(self._refs, self._phys, forces=self.esys,
+                                        bend_factor=bonds.ESYS_BEND_FACTOR)
+        self.raw_reason = why or "raw"
+        if self._raw is None:
             return
-        order = np.argsort(np.array(keys, dtype=np.uint64), kind="stable")
+        order = np.argsort(self._raw.inter_addr.astype(np.uint64), kind="stable")
+        self._raw.reorder(order)
         self._idx = self._idx[order]
         self._refs = [self._refs[k] for k in order]
         self._phys = [self._phys[k] for k in order]
-        self._raw, why = raw_bonds.bind(self._refs, self._phys)
-        self.raw_reason = why or "raw"
 
     # the raw reads are compared with the API's over every bond this often (steps; ~12 ms at
     # 51k bonds, 0.01 % of the steps' time); on a disagreement the run goes on with the API
@@ -255,6 +262,13 @@ class Recorder:
         Counters (n_triggered, n_trig_tensile, n_trig_shear, n_deferred) go to meta.json."""
         if not len(self._idx):
             return 0
+        if self.esys and (self._raw is None or not self.triggers):
+            # ESyS's check on its own (else it is part of the raw scan below): every step
+            if self._esys_check(step) and self._raw is None and self.triggers:
+                n = self.scan_bonds(step)  # record the breaks of this step now
+                self._last_real = self._count_real()
+                self._last_dissip = self._law.plasticDissipation() if self._law else 0.0
+                return n
         if not self.triggers:  # run.event_triggers false: a full scan every `every` steps only
             return self.scan_bonds(step) if step % every == 0 else 0
         if self._raw is not None:  # exact: every bond, every step, from memory
@@ -301,7 +315,20 @@ class Recorder:
             if why is not None:
                 self._fall_back(step, why)
                 tensile = shear = True
-        if self._raw is not None:  # both kinds at once, exact
+        if self._raw is not None and self.esys:  # and ESyS's check, in the same memory walk
+            gone, fail = self._raw.scan()
+            if len(fail):
+                gone, fail = gone.copy(), fail.copy()
+                why = self._esys_confirm(fail)
+                if why:
+                    self._fall_back(step, why)
+                    self._esys_check(step)
+                    return self.scan_bonds(step)
+                self._esys_break(fail)
+                gone = np.union1d(gone, fail)
+            if not len(gone):
+                return 0
+        elif self._raw is not None:  # both kinds at once, exact
             gone = self._raw.gone()
             if not len(gone):
                 return 0
@@ -350,6 +377,53 @@ class Recorder:
         self._refs = [r for r, k in zip(refs, keep, strict=True) if k]
         self._phys = [r for r, k in zip(self._phys, keep, strict=True) if k]
         return n_gone
+
+    # -- ESyS failure check (material.bond_model: esys_thesis) --------------------------------
+    def _esys_loads(self, idx) -> tuple[np.ndarray, ...]:
+        """(fn_t, fs, mb, fn_max, fs_max, mb_max) of the held bonds ``idx``, through the API
+        (NaN where not real)."""
+        fn_t, fs, mb, fn_max, fs_max, kn, kr = raw_bonds.loads(
+            raw_bonds.api_fields(self._refs, self._phys, idx))
+        return fn_t, fs, mb, fn_max, fs_max, bonds.esys_bending_strength(fn_max, kn, kr)
+
+    def _esys_confirm(self, fail) -> str | None:
+        """None if the API agrees that every bond in ``fail`` (raw scan) fails the criterion:
+        a wrong raw read can never break a bond."""
+        loads = self._esys_loads(fail)
+        wrong = [int(k) for j, k in enumerate(fail)
+                 if not esys_breaks(*(float(v[j]) for v in loads))]
+        if wrong:
+            return (f"raw reads call {len(wrong)} bonds failing that the API does not "
+                    f"(bond indices {self._idx[wrong[:3]].tolist()})")
+        return None
+
+    def _esys_break(self, ks) -> None:
+        """YADE's own breaking state on the held bonds ``ks`` (:func:`bonds.set_breaking_state`);
+        the scan that follows records them (mode from the geometry, as every break)."""
+        for k in ks:
+            bonds.set_breaking_state(self._phys[int(k)])
+        self.n_esys_breaks += len(ks)
+
+    def _esys_check(self, step: int) -> int:
+        """ESyS's criterion on every intact bond, with the loads YADE computed in the step just
+        done; breaks the failing ones. From memory (confirmed by the API) or, on the API path,
+        through the API (every bond's loads: slow, ~us per bond). Returns how many broke."""
+        if self._raw is not None:
+            _, fail = self._raw.scan()
+            fail = fail.copy()
+            why = self._esys_confirm(fail) if len(fail) else None
+            if why is None:
+                self._esys_break(fail)
+                return len(fail)
+            self._fall_back(step, why)
+        n = len(self._refs)
+        coh = np.fromiter(map(_COH_BROKEN, self._phys), bool, n)
+        fn_t, fs, mb, fn_max, fs_max, mb_max = self._esys_loads(None)
+        out = np.empty(n, np.int64)
+        m = esys_failing(fn_t, fs, mb, fn_max, fs_max, mb_max, out)
+        fail = [int(k) for k in out[:m] if not coh[k]]  # YADE broke the others itself
+        self._esys_break(fail)
+        return len(fail)
 
     # -- time series -----------------------------------------------------------------------
     def record(self, step: int) -> dict:

@@ -58,6 +58,33 @@ def brittle_beam_critical_dt(pos, rad, density: float, young: float, poisson: fl
     return float(min(dt_t.min(), dt_r.min())) if ok.any() else float("inf")
 
 
+def esys_thesis_critical_dt(pos, rad, density: float, young: float, poisson: float,
+                            detection_factor: float) -> float:
+    """:func:`critical_dt` predicted from the packing for ``esys_thesis`` bonds (per pair
+    kn = pi E d0 / 4, ks = pi G d0 / 4, kr = pi E d0^3 / 128: :func:`bonds.esys_thesis_constants`)
+    on the pairs :func:`bond_pairs` finds."""
+    import numpy as np
+
+    from yade_scripts.bonds import esys_thesis_constants
+
+    pairs = bond_pairs(pos, rad, detection_factor)
+    if not len(pairs):
+        return float("inf")
+    d0 = np.linalg.norm(pos[pairs[:, 0]] - pos[pairs[:, 1]], axis=1)
+    c = esys_thesis_constants(d0, young, poisson, 0.0, 1.0)
+    n = len(rad)
+    kt = np.zeros(n)
+    kr = np.zeros(n)
+    for col in (0, 1):
+        b = pairs[:, col]
+        kt += np.bincount(b, c["kn"] + c["ks"], n)
+        kr += np.bincount(b, c["kr"] + c["ks"] * rad[b] ** 2, n)
+    m = math.pi * rad**2 * density
+    inertia = 0.5 * m * rad**2
+    ok = kt > 0
+    return float(min(np.sqrt(m[ok] / kt[ok]).min(), np.sqrt(inertia[ok] / kr[ok]).min()))
+
+
 def check_time_step(O, hooks=()) -> float:
     """Refuse (ValueError) a time step above the critical estimate of YADE's interactions and
     of the hooks' own pair forces; returns the critical estimate."""

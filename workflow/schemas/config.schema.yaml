@@ -177,7 +177,15 @@ $defs:
           cutoff: {type: number, minimum: 0.5, maximum: 2.0, description: "dashpot range / (r1+r2)"}
           dash_half: {type: boolean, description: "dashpot length (r1+r2)/2 instead of r1+r2"}
           rot_damping: {$ref: "#/$defs/nonneg", description: "rotational damping gamma (1/time)"}
-          bond_model: {enum: [yade_scaled, brittle_beam], description: "bond constants"}
+          bond_model:
+            enum: [yade_scaled, brittle_beam, esys_thesis]
+            description: >
+              bond constants and failure (docs/bonds.md): yade_scaled = YADE's radius-scaled
+              CohFrictPhys; brittle_beam = ESyS BrittleBeam with 2D mode set first (pi E, pi C,
+              no size scaling; YADE's tension/shear breaking); esys_thesis = ESyS BrittleBeam in
+              the thesis scripts' order (per-bond size-scaled constants from d0, Mb = kb theta/2,
+              ESyS's combined criterion N + S > 1 with the bending moment, checked after every
+              step by the recorder)
           bond_detection_factor: {type: number, minimum: 1.0, maximum: 1.5}
           rolling_resistance: {enum: [all_contacts, bonds_only],
                                description: "bonded: contacts with bending/twist moments"}
@@ -224,6 +232,7 @@ $defs:
           record_every: {type: integer, minimum: 1}
           events_every: {type: integer, minimum: 1}
           event_triggers: {type: boolean, description: "per-step break triggers (default true); false: bond scans every events_every steps only"}
+          raw_bond_reads: {type: boolean, description: "bond states (and the esys_thesis loads) read from YADE's memory (default true, yade_scripts/raw_bonds.py); false: through YADE's API only"}
           snapshot_every: {$ref: "#/$defs/step"}
           vtk_every: {$ref: "#/$defs/step"}
           checkpoint_every: {$ref: "#/$defs/step"}
