@@ -465,6 +465,202 @@ def case_raw_refusals():
     return out
 
 
+def _angle_z(i) -> float:
+    """Rotation angle of body ``i`` about z (radians, signed)."""
+    angle, axis = O.bodies[i].state.ori.toAngleAxis()
+    return float(angle * (1.0 if axis[2] >= 0 else -1.0))
+
+
+def _esys_pair_run(kind: str, raw: bool, consts=(1.0, 0.3, 0.01, 0.6), max_steps=30000):
+    """Two bonded discs (r = 0.5, touching: d0 = 1) with ``esys_thesis`` bonds, driven
+    kinematically (velocities prescribed, DOFs blocked) until the recorder reports the bond
+    broken. ``kind``: tension (pull apart), shear (orbit disc 2 around disc 1 at the bond
+    length), bending (counter-rotate the discs: no shear for equal radii), tension_bending
+    (both, each alone half as fast as needed), compressed_shear_bending (pressed to
+    Fn = -Fn_max / 2, then orbited and counter-rotated). Per step: the kinematics at the start
+    of the step (what YADE's law sees), ESyS's loads for them by hand (docs/esys_brittle_beam.md
+    section 6), YADE's loads after the step (API; NaN once the interaction is gone)."""
+    import tempfile
+    from pathlib import Path as _P
+
+    from yade_scripts.recorder import Recorder
+
+    E, nu, C, tphi = consts
+    r, d0 = 0.5, 1.0
+    O.reset()
+    bm = mat.bonded_material(O, E, nu, 1.0, C, tphi, unbreakable_bonding=True)
+    a = _disc(0.0, 0.0, r, bm)
+    b = _disc(d0, 0.0, r, bm)
+    O.engines = eng.bonded_engines(1.1, 0.0, rolling_resistance="bonds_only")
+    O.dt = 1.0e-2
+    O.step()
+    n_set = bonds.finish_bonding(O, {"model": "esys_thesis", "young": E, "poisson": nu,
+                                     "cohesion": C, "tan_phi": tphi})
+    for i in (a, b):
+        O.bodies[i].state.blockedDOFs = "xyzXYZ"
+        O.bodies[i].state.vel = (0, 0, 0)
+        O.bodies[i].state.angVel = (0, 0, 0)
+    rec = Recorder(O, _P(tempfile.mkdtemp()), {}, [a, b], np.zeros(2, int))
+    rec.use_raw, rec.triggers = raw, True
+    rec.open(None)
+    rec.init_bonds()
+    rec.watch(O.iter, 100000)
+    c = bonds.esys_thesis_constants(d0, E, nu, C, tphi)
+    ph = O.interactions[a, b].phys
+    out = {"n_set": n_set, "reason": rec.raw_reason, "esys": rec.esys,
+           "phys": {k: float(getattr(ph, k)) for k in ("kn", "ks", "kr", "ktw", "normalAdhesion",
+                                                       "shearAdhesion", "unp")},
+           "hand": {k: float(v) for k, v in c.items()}}
+    # rates: each failure mode alone in ~2000 steps of dt (not a whole number of steps: no
+    # load lands on a strength to round-off)
+    dt, n_fail = O.dt, 2000.37
+    v_t = c["fn_max"] / c["kn"] / (n_fail * dt)  # tension speed
+    w_b = c["mb_max"] / c["kr"] / (n_fail * dt)  # relative spin (Mb = kr theta)
+    w_o = c["fs_max"] / (c["ks"] * d0) / (n_fail * dt)  # orbit rate
+    press = 0
+    if kind == "compressed_shear_bending":  # press to Fn = -Fn_max / 2 in 500 steps, hold
+        v_p = -0.5 * c["fn_max"] / c["kn"] / (500 * dt)
+        O.bodies[b].state.vel = (v_p, 0, 0)
+        for _ in range(500):
+            O.step()
+            rec.watch(O.iter, 100000)
+        O.bodies[b].state.vel = (0, 0, 0)
+        press = 500
+    rows = []
+    for _ in range(max_steps):
+        pa, pb = _xy(a), _xy(b)
+        dx = pb - pa
+        dist = float(np.hypot(*dx))
+        alpha = float(np.arctan2(dx[1], dx[0]))
+        ta, tb = _angle_z(a), _angle_z(b)
+        va, vb, wa, wb = (0, 0), (0, 0), 0.0, 0.0
+        if kind in ("tension", "tension_bending"):
+            vb = (v_t * (0.5 if kind == "tension_bending" else 1.0), 0.0)
+        if kind in ("shear", "compressed_shear_bending"):
+            wo = w_o * (0.5 if kind == "compressed_shear_bending" else 1.0)
+            vb = (-wo * dx[1], wo * dx[0])  # tangential: orbit about disc 1
+        if kind in ("bending", "tension_bending", "compressed_shear_bending"):
+            f = 0.5 if kind == "tension_bending" else (0.4 if kind != "bending" else 1.0)
+            wa, wb = -0.5 * w_b * f, 0.5 * w_b * f
+        O.bodies[a].state.vel, O.bodies[b].state.vel = (*va, 0.0), (*vb, 0.0)
+        O.bodies[a].state.angVel, O.bodies[b].state.angVel = (0, 0, wa), (0, 0, wb)
+        O.step()
+        rec.watch(O.iter, 100000)
+        pb1 = _xy(b) - _xy(a)
+        alpha1 = float(np.arctan2(pb1[1], pb1[0]))  # after the step (YADE's shear: see below)
+        I = O.interactions[a, b] if O.interactions.has(a, b) else None
+        api = [np.nan] * 3
+        if I is not None and I.isReal:
+            p, g = I.phys, I.geom
+            api = [-p.normalForce.dot(g.normal), p.shearForce.norm(), p.moment_bending.norm()]
+        # ESyS by hand (section 6 of docs/esys_brittle_beam.md), kinematics at the step's start
+        # (ESyS's and YADE's normal force and bending moment); YADE's shear force is
+        # incremental and already holds the step's own displacement: the angles after it
+        fn = c["kn"] * (dist - 2 * r)
+        fs = c["ks"] * 2 * r * (alpha - 0.5 * (ta + tb))
+        fs1 = c["ks"] * 2 * r * (alpha1 - 0.5 * (_angle_z(a) + _angle_z(b)))
+        mb = c["kr"] * (tb - ta)  # = 0.5 kb (th2 - th1)
+        rows.append([O.iter, dist, alpha, ta, tb, fn, abs(fs), abs(mb), *api,
+                     bool(rec.active[0]), abs(fs1)])
+        if not rec.active[0]:
+            break
+    rec.close()
+    ev = rec.ev_path.read_text().splitlines()[1:]
+    out.update({"rows": rows, "events": [e.split(",") for e in ev], "press": press,
+                "esys_breaks": rec.n_esys_breaks, "rates": [v_t, w_b, w_o], "dt": dt})
+    return out
+
+
+def _phys_state(ph) -> dict:
+    """Every attribute of a CohFrictPhys (vectors as lists)."""
+    out = {}
+    for k in dir(ph):
+        if k.startswith("_") or k in ("dict", "dispHierarchy", "dispIndex", "updateAttrs"):
+            continue
+        v = getattr(ph, k)
+        out[k] = [float(x) for x in v] if hasattr(v, "norm") else v
+    return out
+
+
+def case_esys_break_state():
+    """What breaking a bond does: YADE's own shear break (a brittle_beam-like pair sheared by
+    YADE's law) against :func:`bonds.set_breaking_state` on an intact bond (the changed
+    attributes, forces aside: the law caps those itself in the breaking step); then, after our
+    break, a compressed pair slides with Fs = tan(phi) Fn (Cundall-Strack, mu = 0.6) and a pair
+    in tension is erased at the next step."""
+    E, nu, C, tphi = 1.0, 0.3, 0.01, 0.6
+    consts = {"model": "esys_thesis", "young": E, "poisson": nu, "cohesion": C,
+              "tan_phi": tphi}
+    forces = {"normalForce", "shearForce", "moment_bending", "moment_twist"}
+
+    def pair(xb, model=consts):
+        O.reset()
+        bm = mat.bonded_material(O, E, nu, 1.0, C, tphi, unbreakable_bonding=True)
+        a, b = _disc(0.0, 0.0, 0.5, bm), _disc(xb, 0.0, 0.5, bm)
+        O.engines = eng.bonded_engines(1.1, 0.0, rolling_resistance="bonds_only")
+        O.dt = 1e-2
+        O.step()
+        bonds.finish_bonding(O, model)
+        for i in (a, b):
+            O.bodies[i].state.blockedDOFs = "xyzXYZ"
+            O.bodies[i].state.vel = (0, 0, 0)
+        return a, b
+
+    out = {}
+    a, b = pair(1.0)  # YADE's own break: shear the bond (no moment) until the law breaks it
+    O.bodies[b].state.angVel = (0, 0, 1e-3)  # a bending moment the break must leave alone
+    for _ in range(50):
+        O.step()
+    O.bodies[b].state.angVel = (0, 0, 0)
+    O.bodies[b].state.vel = (0, 1e-4, 0)
+    before = _phys_state(O.interactions[a, b].phys)
+    while not O.interactions[a, b].phys.cohesionBroken:
+        before = _phys_state(O.interactions[a, b].phys)
+        O.step()
+    after = _phys_state(O.interactions[a, b].phys)
+    out["yade_changed"] = sorted(k for k in before if before[k] != after[k] and k not in forces)
+    out["yade_after"] = {k: after[k] for k in out["yade_changed"]}
+    out["yade_moment_kept"] = before["moment_bending"] == after["moment_bending"]
+    a, b = pair(1.0)
+    O.bodies[b].state.angVel = (0, 0, 1e-3)
+    for _ in range(50):
+        O.step()
+    O.bodies[b].state.angVel = (0, 0, 0)
+    ph = O.interactions[a, b].phys
+    before = _phys_state(ph)
+    bonds.set_breaking_state(ph)
+    after = _phys_state(ph)
+    out["ours_changed"] = sorted(k for k in before if before[k] != after[k])
+    out["ours_after"] = {k: after[k] for k in out["ours_changed"]}
+    # compressed pair broken by us, then sheared: Cundall-Strack sliding at tan(phi) Fn
+    a, b = pair(0.99)
+    bonds.set_breaking_state(O.interactions[a, b].phys)
+    O.bodies[b].state.vel = (0, 1e-2, 0)  # 0.04 of slip: ks 0.04 > 0.6 Fn
+    ratios = []
+    for _ in range(400):
+        O.step()
+        ph, g = O.interactions[a, b].phys, O.interactions[a, b].geom
+        ratios.append(ph.shearForce.norm() / ph.normalForce.dot(g.normal))
+    out["slide_ratio"] = ratios[-1]
+    out["slide_real"] = bool(O.interactions[a, b].isReal)
+    # pair in tension broken by us: erased at the next step
+    a, b = pair(1.002)
+    ph = O.interactions[a, b].phys
+    out["tension_fn"] = -ph.normalForce.dot(O.interactions[a, b].geom.normal)
+    bonds.set_breaking_state(ph)
+    O.step()
+    out["tension_real_after"] = bool(O.interactions[a, b].isReal)
+    return out
+
+
+def case_esys_pair():
+    """:func:`_esys_pair_run` for every kind (argv[2], default all), raw reads and API path."""
+    kinds = (sys.argv[2].split(",") if len(sys.argv) > 2 else
+             ["tension", "shear", "bending", "tension_bending", "compressed_shear_bending"])
+    return {f"{k}_{'raw' if raw else 'api'}": _esys_pair_run(k, raw)
+            for k in kinds for raw in (True, False)}
+
+
 def case_remade_bond():
     """A bond broken in tension whose pair touches again before the next scan (scans every
     100000 steps): the same Interaction is real again with a new, cohesionless phys. The raw

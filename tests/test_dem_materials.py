@@ -152,3 +152,123 @@ def test_bond_watch_records_each_break_at_its_step():
         step, *_rest, m = d["events"][0].split(",")
         assert int(step) == d["direct"], (mode, d)
         assert m == expect, (mode, d)
+
+
+ESYS_KINDS = ("tension", "shear", "bending", "tension_bending", "compressed_shear_bending")
+
+
+@pytest.fixture(scope="module")
+def esys_pair():
+    return run_case("esys_pair")
+
+
+def _esys_rows(o):
+    """Columns of case_esys_pair's rows, as arrays."""
+    rows = np.array([[float(x) for x in row] for row in o["rows"]])
+    names = ("step", "d", "alpha", "ta", "tb", "fn", "fs_start", "mb", "api_fn", "api_fs",
+             "api_mb", "intact", "fs")
+    return {n: rows[:, j] for j, n in enumerate(names)}
+
+
+@pytest.mark.yade
+@pytest.mark.parametrize("kind", ESYS_KINDS)
+@pytest.mark.parametrize("path", ("raw", "api"))
+def test_esys_thesis_bond_breaks_where_the_criterion_says(esys_pair, kind, path):
+    """Two bonded discs (r = 0.5, d0 = 1, E = 1, nu = 0.3, C = 0.01, tan phi = 0.6) with
+    material.bond_model esys_thesis, driven kinematically to failure, through the recorder as
+    the runner uses it, with raw memory reads (raw) and on the API path (api).
+    - the bond's constants are ESyS's thesis-order ones by hand: kn = pi E d0 / 4 = 0.785398,
+      ks = pi G d0 / 4, kr = kb / 2 = pi E d0^3 / 128, Fn_max = pi C d0^2 / (4 tan phi),
+      Fs_max = pi C d0^2 / 4, rest length r1 + r2 (unp = 0);
+    - YADE's loads on every intact step equal ESyS's formulas for the same kinematics (normal
+      force and bending moment from the step's start, rel. 1e-9; YADE's incremental shear force
+      holds the step's own displacement: compared with the angles after the step, rel. 1e-3);
+    - utilisation u = Fn/Fn_max + Mb/Mb_max + Fs/Fs_max (ESyS's criterion, Mb_max =
+      pi C d0^3 / (32 tan phi)): the last intact step has u < 1, the breaking step u >= 1, and
+      the bond breaks at the first step with u >= 1 (never earlier, never later);
+    - the load at break is the hand strength to within one step's load increment: pure
+      tension at Fn_max, pure shear at Fs_max, pure bending at Mb_max (ours: YADE never breaks
+      on a moment), tension + bending at N = Fn/Fn_max + Mb/Mb_max = 1 with each half,
+      compressed (Fn = -Fn_max / 2) + sheared + bent where S = 1 - N, below the shear strength
+      Fs_max (1 - Fn/Fn_max) it would have without bending (bending weakens under compression
+      too);
+    - one event at the break step; tension and shear breaks are YADE's own (the same
+      criterion without the moment), those with bending the recorder's check."""
+    o = esys_pair[f"{kind}_{path}"]
+    h = o["hand"]
+    assert o["reason"] == ("raw" if path == "raw" else "disabled")
+    assert o["esys"] and o["n_set"] == 1
+    e, nu, c, tphi, d0 = 1.0, 0.3, 0.01, 0.6, 1.0
+    g = e / (2 * (1 + nu))
+    by_hand = {"kn": math.pi * e * d0 / 4, "ks": math.pi * g * d0 / 4,
+               "kr": math.pi * e * d0**3 / 128, "ktw": math.pi * g * d0**3 / 32,
+               "normalAdhesion": math.pi * c * d0**2 / (4 * tphi),
+               "shearAdhesion": math.pi * c * d0**2 / 4, "unp": 0.0}
+    assert o["phys"] == pytest.approx(by_hand, rel=1e-12)
+    assert o["phys"]["kn"] == pytest.approx(0.785398, abs=1e-6)  # ESyS measured 0.7856
+    fn_max, fs_max = by_hand["normalAdhesion"], by_hand["shearAdhesion"]
+    mb_max = math.pi * c * d0**3 / (32 * tphi)
+    assert h["mb_max"] == pytest.approx(mb_max, rel=1e-12)
+    r = _esys_rows(o)
+    intact = r["intact"] == 1
+    k = int(np.flatnonzero(~intact)[0])  # the breaking step's row
+    assert intact[:k].all() and k == len(intact) - 1
+    ok = intact
+    for hand, api in (("fn", "api_fn"), ("mb", "api_mb")):
+        assert np.allclose(r[api][ok], r[hand][ok], rtol=1e-9, atol=1e-15), hand
+    assert np.allclose(r["api_fs"][ok], r["fs"][ok], rtol=1e-3, atol=1e-12)
+    u = r["fn"] / fn_max + r["mb"] / mb_max + r["fs"] / fs_max
+    assert u[k - 1] < 1.0 <= u[k]
+    assert int(np.flatnonzero(u >= 1.0)[0]) == k  # exactly where the criterion says
+    (ev,) = o["events"]
+    assert int(ev[0]) == int(r["step"][k])
+    v_t, w_b, w_o = o["rates"]
+    dt = o["dt"]
+    if kind == "tension":
+        assert fn_max <= r["fn"][k] < fn_max + h["kn"] * v_t * dt
+        assert ev[7] == "tensile" and o["esys_breaks"] == 0
+    elif kind == "shear":
+        assert fs_max <= r["fs"][k] < fs_max + h["ks"] * d0 * w_o * dt * 1.001
+        assert abs(r["fn"][k]) / fn_max < 1e-4 and o["esys_breaks"] == 0
+    elif kind == "bending":
+        assert mb_max <= r["mb"][k] < mb_max + h["kr"] * w_b * dt
+        assert r["fs"][k] / fs_max < 1e-12 and o["esys_breaks"] == 1
+    elif kind == "tension_bending":
+        n = r["fn"][k] / fn_max + r["mb"][k] / mb_max
+        assert 1.0 <= n < 1.0 + 1e-3 and 0.45 < r["fn"][k] / fn_max < 0.55
+        assert r["fn"][k] < fn_max and r["mb"][k] < mb_max and o["esys_breaks"] == 1
+    else:
+        n = r["fn"][k] / fn_max + r["mb"][k] / mb_max
+        s = r["fs"][k] / fs_max
+        # held compressed (the orbit's chords let d creep out by ~1e-8)
+        assert r["fn"][k] == pytest.approx(-0.5 * fn_max, rel=1e-4)
+        assert s >= 1 - n and r["fs"][k - 1] / fs_max < 1 - (
+            r["fn"][k - 1] / fn_max + r["mb"][k - 1] / mb_max)  # the S > 1 - N branch
+        assert r["mb"][k] / mb_max > 0.5  # with the bending moment a large share
+        assert r["fs"][k] < fs_max * (1 - r["fn"][k] / fn_max)  # weaker than without bending
+        assert ev[7] == "shear" and o["esys_breaks"] == 1
+
+
+@pytest.mark.yade
+def test_esys_thesis_raw_and_api_paths_agree(esys_pair):
+    """Both reading paths break every two-disc bond at the same step."""
+    for kind in ESYS_KINDS:
+        raw, api = esys_pair[f"{kind}_raw"], esys_pair[f"{kind}_api"]
+        assert raw["events"] == api["events"], kind
+
+
+@pytest.mark.yade
+def test_esys_break_is_yades_own_breaking_state():
+    """Breaking a bond (bonds.set_breaking_state) changes what YADE 2023.02a's own shear break
+    changes, and nothing else: cohesionBroken true, normal and shear adhesion zero (unp,
+    stiffnesses and the bending moment stay; the forces the law caps itself in its breaking
+    step). After it a compressed pair is a Cundall-Strack contact sliding at Fs = 0.6 Fn and a
+    pair in tension is erased at the next step."""
+    r = run_case("esys_break_state")
+    assert r["yade_changed"] == ["cohesionBroken", "normalAdhesion", "shearAdhesion"]
+    assert r["ours_changed"] == r["yade_changed"] and r["ours_after"] == r["yade_after"]
+    assert r["yade_after"] == {"cohesionBroken": True, "normalAdhesion": 0.0,
+                               "shearAdhesion": 0.0}
+    assert r["yade_moment_kept"]
+    assert r["slide_real"] and r["slide_ratio"] == pytest.approx(0.6, rel=1e-9)
+    assert r["tension_fn"] > 0 and not r["tension_real_after"]

@@ -387,6 +387,7 @@ def _field_offset(obj, name: str, vector: bool, window: int, salt: int) -> int:
     may change; the old value is written back and must restore the bytes exactly."""
     a = address(obj)
     old = getattr(obj, name)
+    old = tuple(old) if vector else float(old)  # a Vector3r attribute reads as a live view
     vals = [1.0e-7 * (1 + salt) * (1.0 + 0.123456789 * j) + 0.987654321 for j in range(3)]
     sentinel = tuple(vals) if vector else vals[0]
     pattern = struct.pack("<3d", *vals) if vector else struct.pack("<d", vals[0])

@@ -263,12 +263,12 @@ class Recorder:
         if not len(self._idx):
             return 0
         if self.esys and (self._raw is None or not self.triggers):
-            # ESyS's check on its own (else it is part of the raw scan below): every step
-            if self._esys_check(step) and self._raw is None and self.triggers:
-                n = self.scan_bonds(step)  # record the breaks of this step now
-                self._last_real = self._count_real()
-                self._last_dissip = self._law.plasticDissipation() if self._law else 0.0
-                return n
+            # ESyS's check on its own (else it is part of the raw scan below), every step; on
+            # the API path, where it reads every bond's loads anyway, a full scan follows
+            # (exact like the raw path: the triggers' blind spot costs nothing to close here)
+            self._esys_check(step)
+            if self._raw is None and self.triggers:
+                return self.scan_bonds(step)
         if not self.triggers:  # run.event_triggers false: a full scan every `every` steps only
             return self.scan_bonds(step) if step % every == 0 else 0
         if self._raw is not None:  # exact: every bond, every step, from memory
@@ -315,21 +315,20 @@ class Recorder:
             if why is not None:
                 self._fall_back(step, why)
                 tensile = shear = True
-        if self._raw is not None and self.esys:  # and ESyS's check, in the same memory walk
-            gone, fail = self._raw.scan()
-            if len(fail):
-                gone, fail = gone.copy(), fail.copy()
-                why = self._esys_confirm(fail)
-                if why:
-                    self._fall_back(step, why)
-                    self._esys_check(step)
-                    return self.scan_bonds(step)
-                self._esys_break(fail)
-                gone = np.union1d(gone, fail)
-            if not len(gone):
-                return 0
-        elif self._raw is not None:  # both kinds at once, exact
-            gone = self._raw.gone()
+        if self._raw is not None:  # both kinds at once, exact (and ESyS's check, same walk)
+            if self.esys:
+                gone, fail = self._raw.scan()
+                if len(fail):
+                    gone, fail = gone.copy(), fail.copy()
+                    why = self._esys_confirm(fail)
+                    if why:
+                        self._fall_back(step, why)
+                        self._esys_check(step)
+                        return self.scan_bonds(step)
+                    self._esys_break(fail)
+                    gone = np.union1d(gone, fail)
+            else:
+                gone = self._raw.gone()
             if not len(gone):
                 return 0
             # a break is written only if the API agrees (~0.5 us per broken bond): a wrong
