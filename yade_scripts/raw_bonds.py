@@ -69,7 +69,8 @@ VALIDATED_YADE = "2023.02a"
 _SCAN_INTERACTION = 512  # bytes searched for the geom/phys pointers in an Interaction
 _SCAN_PHYS = 512  # bytes compared before/after toggling cohesionBroken / writing a sentinel
 _SCAN_GEOM = 512
-_CHILD_TIMEOUT_S = 120.0
+_CHILD_CPU_S = 300.0  # CPU seconds the child's probe may use (~1-5 s for 50k bonds)
+_CHILD_WALL_S = 3600.0
 # Vector3r / Real fields of the ESyS check (phys, then the geom's normal), in the kernel's order
 PHYS_VECTORS = ("normalForce", "shearForce", "moment_bending")
 PHYS_REALS = ("normalAdhesion", "shearAdhesion", "kn", "kr")
@@ -447,10 +448,24 @@ def _signal_name(sig: int) -> str:
         return f"signal {sig}"
 
 
-def _in_child(fn, *args, timeout: float = _CHILD_TIMEOUT_S) -> tuple[dict | None, str]:
+def _cpu_seconds(pid: int) -> float:
+    """CPU time (user + system) used so far by process ``pid`` (Linux /proc), 0 if unknown."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    except (OSError, ValueError, IndexError):
+        return 0.0
+
+
+def _in_child(fn, *args, cpu_limit: float = _CHILD_CPU_S,
+              wall_limit: float = _CHILD_WALL_S) -> tuple[dict | None, str]:
     """``fn(*args)`` (a JSON-able dict) computed in a forked copy of this process: (result,
     "") or (None, why) if the child crashed, failed or hung (then it is killed). The parent's
-    memory is never read by the child's mistakes, nor written by its probes."""
+    memory is never read by the child's mistakes, nor written by its probes. "Hung" is judged
+    by the child's CPU time (``cpu_limit``; a shared machine can starve a healthy child of
+    wall time: a 20k-disc probe was seen to take > 120 s of wall time on a loaded machine),
+    with a last-resort wall-time limit."""
     rfd, wfd = os.pipe()
     sys.stdout.flush()
     sys.stderr.flush()
@@ -469,14 +484,17 @@ def _in_child(fn, *args, timeout: float = _CHILD_TIMEOUT_S) -> tuple[dict | None
         finally:
             os._exit(code)
     os.close(wfd)
-    chunks, deadline = [], time.monotonic() + timeout
+    chunks, t0 = [], time.monotonic()
     try:
         while True:
-            left = deadline - time.monotonic()
-            if left <= 0 or not select.select([rfd], [], [], left)[0]:
+            cpu, wall = _cpu_seconds(pid), time.monotonic() - t0
+            if cpu > cpu_limit or wall > wall_limit:
                 os.kill(pid, signal.SIGKILL)  # our own child, by its id
                 os.waitpid(pid, 0)
-                return None, f"layout probe in a child process hung (> {timeout:.0f} s)"
+                return None, (f"layout probe in a child process hung ({cpu:.0f} s CPU, "
+                              f"{wall:.0f} s wall)")
+            if not select.select([rfd], [], [], 1.0)[0]:
+                continue
             chunk = os.read(rfd, 65536)
             if not chunk:
                 break
@@ -496,12 +514,19 @@ def _in_child(fn, *args, timeout: float = _CHILD_TIMEOUT_S) -> tuple[dict | None
 
 
 def _child_probe(refs, phys, probes, forces, real, bend_factor):
-    """The child's whole first bind: probe, then read every bond once and cross-check it
-    with the API (so the parent's identical reads are known not to fault)."""
+    """The child's part of the first bind: probe, then read every bond once from memory with
+    every kernel the recorder will use (so the parent's identical reads are known not to
+    fault; the parent then cross-checks them with the API itself)."""
     lay = _probe_layout(refs, phys, probes, forces)
-    reader, why = _reader(refs, phys, lay, real, forces, bend_factor)
-    if why:
-        raise ValueError(why)
+    realset = set(real)
+    reader = RawBondReader([address(r) if k in realset else 0 for k, r in enumerate(refs)],
+                           [address(p) if k in realset else 0 for k, p in enumerate(phys)],
+                           lay["geom"], lay["phys"], lay["coh"],
+                           lay.get("forces") if forces else None, bend_factor)
+    reader.gone()
+    if forces:
+        reader.scan()
+        reader.fields()
     return lay
 
 

@@ -9,6 +9,9 @@ Files (see README "Run directory contract"):
   ``shear``), found by :meth:`Recorder.watch` after every step: an exact scan of every bond
   read from memory (:mod:`yade_scripts.raw_bonds`), or, where that cannot be trusted, YADE's
   API behind cheap C++ triggers (full scan when one fires and every ``events_every`` steps);
+  with ``material.bond_model: esys_thesis`` the same scan also applies ESyS's combined bond
+  failure criterion (bending included) to every intact bond and breaks the failing ones
+  (docs/bonds.md);
 - ``snapshots/snap_<step>.npz``: ids, pos, radius, vel, angvel, ori (x, y, z, w), tag, bonds.
 
 On resume the CSVs are truncated to the checkpoint's step, so a resumed run's files equal an
@@ -259,7 +262,12 @@ class Recorder:
         case (a tensile break in the same step as a new contact leaves the count unchanged),
         the shear check if a shear trigger is pending (a shear break of a bond in tension
         dissipates nothing, but its pair is erased one step later: the count trigger).
-        Counters (n_triggered, n_trig_tensile, n_trig_shear, n_deferred) go to meta.json."""
+        Counters (n_triggered, n_trig_tensile, n_trig_shear, n_deferred) go to meta.json.
+        With ``esys_thesis`` bonds (:func:`yade_scripts.bonds.esys_check_on`) ESyS's combined
+        failure criterion is checked on every intact bond after every step, and the failing
+        ones broken (YADE's own breaking state) before the scan: in the raw scan's memory walk,
+        or through the API on every bond followed by a full scan (the API path is exact then,
+        and slow); ``n_esys_breaks`` counts them."""
         if not len(self._idx):
             return 0
         if self.esys and (self._raw is None or not self.triggers):

@@ -83,6 +83,9 @@ def main(argv=None) -> int:
     ap.add_argument("--slow-variants", default="legacy_events_every_step",
                     help="run in the first round only (too slow to repeat)")
     ap.add_argument("--note", default="")
+    ap.add_argument("--bond-model", default="",
+                    help="material.bond_model of the scene (default: the config's, brittle_beam); "
+                         "esys_thesis adds ESyS's failure check to every step's bond scan")
     a = ap.parse_args(argv)
 
     from yade_scripts.yade_env import import_yade
@@ -101,6 +104,8 @@ def main(argv=None) -> int:
     cfg = specs.load_config()
     spec = specs.resolve(cfg, "bonded_calibration_biaxial", "s0.01", "quick")
     spec["packing"].update({"width": a.width, "height": a.height})
+    if a.bond_model:
+        spec["material"]["bond_model"] = a.bond_model
     # loading from the first step, so the timed rounds see a loaded, evolving sample
     spec["loading"].update({"t0": 0, "t1": 1})
     pk = generate(a.width, a.height, spec["packing"]["r_min"], spec["packing"]["r_max"], 1)
@@ -206,7 +211,8 @@ def main(argv=None) -> int:
     bare(a.warmup)
     rec.rebind(O)
     times, scans, tokens = {}, {}, {}
-    print(f"[bench] bond reader: {rec.raw_reason}", flush=True)
+    print(f"[bench] bond reader: {rec.raw_reason}, model "
+          f"{spec['material'].get('bond_model')}, ESyS check {rec.esys}", flush=True)
     fast = a.variants.split(",")
     slow = [v for v in a.slow_variants.split(",") if v]
     for r in range(a.rounds):
@@ -252,7 +258,7 @@ def main(argv=None) -> int:
                      "full_scans": statistics.median(scans[v]),
                      "rot_damping_every": rd.every if v.startswith("runner") else
                      (10 if v.startswith("legacy") else ""),
-                     "note": a.note})
+                     "bond_model": spec["material"].get("bond_model", ""), "note": a.note})
         print(rows[-1], flush=True)
     assert all(math.isfinite(r["wall_s"]) for r in rows)
     new = not a.out.exists()
