@@ -398,6 +398,27 @@ def case_watch_vs_scan():
     return out
 
 
+def case_esys_biaxial():
+    """The smoke biaxial sample of :func:`_failing_biaxial` with esys_thesis bonds, run twice
+    from the same packing at 1 thread: with the raw reader (ESyS's check in the memory walk)
+    and on the API path (the same check through the API). YADE is deterministic here, so the
+    two runs stay identical only if every break (YADE's and ours) happens at the same step."""
+    steps = int(sys.argv[2]) if len(sys.argv) > 2 else 1500
+    out = {"steps": steps}
+    for raw in (True, False):
+        ctrls, hooks, (rec,) = _failing_biaxial((raw,), material={"bond_model": "esys_thesis"})
+        for _ in range(steps):
+            _step(ctrls, hooks)
+            rec.watch(O.iter, 25)
+        name = "raw" if raw else "api"
+        out[f"{name}_reason"], out[f"{name}_esys"] = rec.raw_reason, rec.esys
+        out[f"{name}_esys_breaks"], out[f"{name}_verified"] = rec.n_esys_breaks, rec.n_verified
+        out[f"{name}_n_bonds"] = int(len(rec.bonds))
+        out[name] = _events(rec)
+        out[f"{name}_final"] = [list(O.bodies[i].state.pos)[:2] for i in rec.ids[:5]]
+    return out
+
+
 def case_raw_fallback():
     """The raw reader's safety net: a recorder whose cohesionBroken offset is made wrong after
     binding (it points at a byte that is not 0) must notice at its first scan, go on through

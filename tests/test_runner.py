@@ -240,6 +240,23 @@ def test_raw_reads_refused_or_crashing_fall_back_to_the_api():
     assert r["repr_match"]
 
 
+def test_esys_thesis_sample_same_breaks_through_memory_and_api():
+    """A failing smoke biaxial sample with material.bond_model esys_thesis, run twice from the
+    same packing: with raw memory reads (ESyS's check in the memory walk, verified against the
+    API) and on the API path (the same check through the API, every step). The runs stay
+    identical (same events at the same steps, same final positions), and most breaks are the
+    check's own (bending: YADE's law never breaks on it)."""
+    from test_dem_materials import run_case
+
+    r = run_case("esys_biaxial")
+    assert r["raw_reason"] == "raw" and r["api_reason"] == "disabled"
+    assert r["raw_esys"] and r["api_esys"]
+    assert len(r["raw"]) > 50 and r["raw"] == r["api"]
+    assert r["raw_final"] == r["api_final"]
+    assert r["raw_esys_breaks"] == r["api_esys_breaks"] > len(r["raw"]) // 2
+    assert r["raw_verified"] >= 1
+
+
 def test_bond_remade_after_a_tensile_break_is_not_missed():
     """Two bonded discs pulled apart until the bond breaks in tension, then pushed back into
     contact before any scan: the same interaction is real again with a new, cohesionless phys.

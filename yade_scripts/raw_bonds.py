@@ -71,6 +71,7 @@ _SCAN_PHYS = 512  # bytes compared before/after toggling cohesionBroken / writin
 _SCAN_GEOM = 512
 _CHILD_CPU_S = 300.0  # CPU seconds the child's probe may use (~1-5 s for 50k bonds)
 _CHILD_WALL_S = 3600.0
+_REBIND_FIELDS = 2048  # bonds whose loads a later bind cross-checks with the API
 # Vector3r / Real fields of the ESyS check (phys, then the geom's normal), in the kernel's order
 PHYS_VECTORS = ("normalForce", "shearForce", "moment_bending")
 PHYS_REALS = ("normalAdhesion", "shearAdhesion", "kn", "kr")
@@ -142,39 +143,58 @@ def _vec_norm(a):
 
 
 @njit(cache=True)
-def _bond_loads(a, p, off_geom, fo):
-    """(tensile normal force, |shear force|, |bending moment|, Fn_max, Fs_max, kn, kr) of the
-    intact bond with interaction ``a`` and phys ``p``; ``fo`` the field offsets (normalForce,
-    shearForce, moment_bending, normalAdhesion, shearAdhesion, kn, kr, geom normal)."""
-    g = np.int64(_load_u64(a + off_geom))
-    fn_t = -_vec_dot(p + fo[0], g + fo[7])  # YADE: normalForce = Fn normal, Fn > 0 compression
-    return (fn_t, _vec_norm(p + fo[1]), _vec_norm(p + fo[2]), _load_f64(p + fo[3]),
-            _load_f64(p + fo[4]), _load_f64(p + fo[5]), _load_f64(p + fo[6]))
-
-
-@njit(cache=True)
 def _scan_esys(inter_addr, phys_addr, off_geom, off_phys, off_coh, fo, bend_factor, out, fail):
     """As :func:`_gone` (indices to ``out``, count returned first), and, among the intact
     bonds, those failing ESyS's criterion (:func:`dem_kernels.bond_failure.esys_breaks`) on
     the loads YADE computed in the last step (indices to ``fail``, count returned second).
     M_b,max = bend_factor sqrt(kr / kn) F_n,max (:func:`yade_scripts.bonds.esys_bending_strength`).
-    """
+    Interaction address -1: a bond already recorded (skipped). The geom's normal (the sign of
+    the normal force, another object in memory) is read only for a bond that could fail with
+    either sign: |Fn| / Fn_max + Mb / Mb_max + Fs / Fs_max > 1 (the criterion's value with a
+    tensile Fn; any other bond cannot fail)."""
     n = 0
     m = 0
     for k in range(inter_addr.shape[0]):
         a = inter_addr[k]
+        if a == -1:
+            continue
         p = phys_addr[k]
         if (a == 0 or _load_u64(a + off_geom) == 0 or _load_u64(a + off_phys) != p
                 or _load_u8(p + off_coh) != 0):
             out[n] = k
             n += 1
             continue
-        fn_t, fs, mb, fn_max, fs_max, kn, kr = _bond_loads(a, p, off_geom, fo)
-        mb_max = bend_factor * np.sqrt(kr / kn) * fn_max if kn > 0.0 else 0.0
+        fn_max = _load_f64(p + fo[3])
+        fs_max = _load_f64(p + fo[4])
+        kn = _load_f64(p + fo[5])
+        mb_max = bend_factor * np.sqrt(_load_f64(p + fo[6]) / kn) * fn_max if kn > 0.0 else 0.0
+        fs = _vec_norm(p + fo[1])
+        mb = _vec_norm(p + fo[2])
+        if fn_max > 0.0 and fs_max > 0.0 and mb_max > 0.0:
+            if _vec_norm(p + fo[0]) / fn_max + mb / mb_max + fs / fs_max <= 1.0:
+                continue  # cannot fail, whatever the sign of Fn
+        g = np.int64(_load_u64(a + off_geom))
+        fn_t = -_vec_dot(p + fo[0], g + fo[7])  # YADE: normalForce = Fn normal, Fn > 0 pushes
         if esys_breaks(fn_t, fs, mb, fn_max, fs_max, mb_max):
             fail[m] = k
             m += 1
     return n, m
+
+
+@njit(cache=True)
+def _gone_skip(inter_addr, phys_addr, off_geom, off_phys, off_coh, out):
+    """:func:`_gone` skipping the bonds already recorded (interaction address -1)."""
+    n = 0
+    for k in range(inter_addr.shape[0]):
+        a = inter_addr[k]
+        if a == -1:
+            continue
+        if (a == 0 or _load_u64(a + off_geom) == 0
+                or _load_u64(a + off_phys) != phys_addr[k]
+                or _load_u8(phys_addr[k] + off_coh) != 0):
+            out[n] = k
+            n += 1
+    return n
 
 
 N_FIELDS = 16  # normalForce, shearForce, moment_bending (3 each), 4 Reals, geom normal (3)
@@ -187,7 +207,7 @@ def _read_fields(inter_addr, phys_addr, off_geom, fo, out):
     :data:`GEOM_VECTORS`: for the exact cross-check against the API."""
     for k in range(inter_addr.shape[0]):
         a = inter_addr[k]
-        if a == 0 or _load_u64(a + off_geom) == 0:
+        if a <= 0 or _load_u64(a + off_geom) == 0:
             for j in range(N_FIELDS):
                 out[k, j] = np.nan
             continue
@@ -308,15 +328,23 @@ class RawBondReader:
         self.bend_factor = float(bend_factor)
         self._out = np.zeros(len(self.inter_addr), np.int64)
         self._fail = np.zeros(len(self.inter_addr), np.int64)
+        self.n_retired = 0
 
     def __len__(self) -> int:
         return len(self.inter_addr)
 
     def gone(self) -> np.ndarray:
-        """Indices (into the bond list) of bonds no longer intact; a view, valid until the
-        next call."""
-        n = _gone(self.inter_addr, self.phys_addr, *self.offsets, self._out)
+        """Indices (into the bond list) of bonds no longer intact (retired ones aside); a view,
+        valid until the next call."""
+        kernel = _gone_skip if self.n_retired else _gone
+        n = kernel(self.inter_addr, self.phys_addr, *self.offsets, self._out)
         return self._out[:n]
+
+    def retire(self, ks) -> None:
+        """Stop reading the bonds ``ks`` (recorded as broken; the caller keeps its list
+        aligned until it compacts both with :meth:`keep`)."""
+        self.inter_addr[ks] = -1
+        self.n_retired += len(ks)
 
     def scan(self) -> tuple[np.ndarray, np.ndarray]:
         """(gone, failing): as :meth:`gone`, and the intact bonds whose loads fail the ESyS
@@ -342,6 +370,7 @@ class RawBondReader:
         self.phys_addr = self.phys_addr[mask]
         self._out = self._out[: len(self.inter_addr)]
         self._fail = self._fail[: len(self.inter_addr)]
+        self.n_retired = int((self.inter_addr == -1).sum())
 
 
 def _interaction_offsets(inters) -> tuple[int, int]:
@@ -543,7 +572,12 @@ def _reader(refs, phys, lay, real, forces, bend_factor):
             return None, "a wrapper's address is not the one YADE's repr names"
     reader = RawBondReader(inter_addr, phys_addr, lay["geom"], lay["phys"], lay["coh"],
                            lay.get("forces") if forces else None, bend_factor)
-    why = verify(reader, refs, phys)
+    # every bond's loads at the process's first bind with them, a sample later (rebinds after
+    # each checkpoint reload: 2 s per 50k bonds through the API)
+    full = forces and not lay.get("fields_verified")
+    why = verify(reader, refs, phys, None if full else _REBIND_FIELDS)
+    if why is None and full:
+        lay["fields_verified"] = True
     return (reader, "") if why is None else (None, why)
 
 
@@ -633,11 +667,16 @@ def loads(fields: np.ndarray) -> tuple[np.ndarray, ...]:
     return fn_t, fs, mb, f[:, 9], f[:, 10], f[:, 11], f[:, 12]
 
 
-def verify(reader: RawBondReader, refs: list, phys: list) -> str | None:
+def verify(reader: RawBondReader, refs: list, phys: list, sample: int | None = None,
+           start: int = 0) -> str | None:
     """None if the raw reads equal the API's for every bond, else the disagreement. (The
     whole list is read through the API for real-ness and cohesionBroken; the few bonds the
     raw scan alone calls broken must have had their phys remade. With force offsets, the
-    loads and strengths of every intact bond must be the same doubles both ways.)"""
+    loads and strengths of the intact bonds must be the same doubles both ways: of every one,
+    or of ``sample`` of them, every len/sample-th from ``start``: the API reads ~40 us per
+    bond, 2 s for 50k bonds.) The reader must hold no retired bond."""
+    if reader.n_retired:
+        return "verify needs a compacted reader"
     raw, api = reader.gone().copy(), api_gone(refs, phys)
     missed = np.setdiff1d(api, raw)
     extra = [int(k) for k in np.setdiff1d(raw, api)
@@ -647,6 +686,9 @@ def verify(reader: RawBondReader, refs: list, phys: list) -> str | None:
                 f"{extra[:3]}, API only {missed[:3].tolist()})")
     if reader.force_offsets is not None:
         intact = np.setdiff1d(np.arange(len(refs)), raw)
+        if sample is not None and len(intact) > sample:
+            step = len(intact) // sample
+            intact = intact[(start % step)::step][:sample]
         mem = reader.fields()[intact]
         ref = api_fields(refs, phys, intact)
         bad = np.flatnonzero(~((mem == ref) | (np.isnan(mem) & np.isnan(ref))).all(axis=1))

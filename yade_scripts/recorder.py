@@ -210,9 +210,13 @@ class Recorder:
     # the raw reads are compared with the API's over every bond this often (steps; ~12 ms at
     # 51k bonds, 0.01 % of the steps' time); on a disagreement the run goes on with the API
     VERIFY_EVERY = 1000
+    # ... and, with the ESyS check, the loads of this many bonds (a different sample each
+    # time: ~40 us per bond through the API; every bond's at bind time)
+    VERIFY_FIELDS = 256
 
     def _fall_back(self, step: int, why: str) -> None:
         """Leave the raw reads for the rest of the run (API path, triggers re-armed)."""
+        self._compact()
         print(f"[recorder] step {step}: {why}; bond states read through the API from now on",
               flush=True)
         self._raw, self.raw_reason = None, f"step {step}: {why}"
@@ -318,7 +322,10 @@ class Recorder:
         if not refs:
             return 0
         if self._raw is not None and step % self.VERIFY_EVERY == 0:
-            why = raw_bonds.verify(self._raw, refs, self._phys)
+            self._compact()
+            refs = self._refs
+            why = raw_bonds.verify(self._raw, refs, self._phys, self.VERIFY_FIELDS,
+                                   self.n_verified)
             self.n_verified += 1
             if why is not None:
                 self._fall_back(step, why)
@@ -378,12 +385,28 @@ class Recorder:
                 [step, i, j, 0.5 * (pi_[0] + pj[0]), 0.5 * (pi_[1] + pj[1]), nrm[0], nrm[1], mode]
             )
         n_gone = len(gone)
+        if self._raw is not None:
+            # not read again; the lists (O(bonds) to rebuild) are compacted only once a
+            # sixteenth of them is retired
+            self._raw.retire(gone)
+            if self._raw.n_retired > max(256, len(refs) // 16):
+                self._compact()
+            return n_gone
         self._idx = self._idx[keep]
-        if self._raw is not None:  # addresses dropped together with the references
-            self._raw.keep(keep)
         self._refs = [r for r, k in zip(refs, keep, strict=True) if k]
         self._phys = [r for r, k in zip(self._phys, keep, strict=True) if k]
         return n_gone
+
+    def _compact(self) -> None:
+        """Drop the bonds the raw reader retired (recorded) from the held lists and from the
+        reader (before anything reads the lists through the API)."""
+        if self._raw is None or not self._raw.n_retired:
+            return
+        keep = self._raw.inter_addr != -1
+        self._idx = self._idx[keep]
+        self._raw.keep(keep)
+        self._refs = [r for r, k in zip(self._refs, keep, strict=True) if k]
+        self._phys = [r for r, k in zip(self._phys, keep, strict=True) if k]
 
     # -- ESyS failure check (material.bond_model: esys_thesis) --------------------------------
     def _esys_loads(self, idx) -> tuple[np.ndarray, ...]:

@@ -138,6 +138,7 @@ def main(argv=None) -> int:
         rec.triggers = triggers
         fast_getters, raw = (rec._is_real, rec._coh_broken), rec._raw
         if api or before:  # the recorder's API path (its fallback when raw reads are refused)
+            rec._compact()  # (the raw path's recorded bonds out of the held lists first)
             rec._raw = None
         if before:  # the recorder of commit fcf6eeb: attrgetter reads
             rec._is_real, rec._coh_broken = attrgetter("isReal"), attrgetter("cohesionBroken")
