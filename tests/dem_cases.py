@@ -396,9 +396,9 @@ def case_esys_biaxial():
     steps = int(sys.argv[2]) if len(sys.argv) > 2 else 1500
     out = {"steps": steps}
     for raw in (True, False):
-        ctrls, hooks, (rec,) = _failing_biaxial((raw,), material={"bond_model": "esys_thesis"})
+        loop, (rec,) = _failing_biaxial((raw,), material={"bond_model": "esys_thesis"})
         for _ in range(steps):
-            _step(ctrls, hooks)
+            loop.advance()
             rec.watch(O.iter, 25)
         name = "raw" if raw else "api"
         out[f"{name}_reason"], out[f"{name}_esys"] = rec.raw_reason, rec.esys
