@@ -70,6 +70,7 @@ def run_row(spec: dict, meta: dict, ts: pd.DataFrame, kind: str) -> tuple[dict, 
     row = {"scene": spec["scene"], "variant": spec["variant"], "kind": kind,
            "preset": spec["preset"], "seed": spec["seed"],
            "cohesion_micro": spec["material"]["cohesion"],
+           "bond_model": spec["material"].get("bond_model", "yade_scaled"),
            "rolling_resistance": spec["material"].get("rolling_resistance", "all_contacts"),
            "eta_roll": spec["material"].get("eta_roll", float("nan")),
            "confining_stress": spec["loading"].get("confining_stress", 0.0),
@@ -116,7 +117,8 @@ def bonded_rows(tension: pd.DataFrame, biaxial: pd.DataFrame) -> pd.DataFrame:
     wall_s). Per seed: MC fit; value = mean over seeds, std = std over seeds (NaN for one)."""
     rows = []
     c_micro = float(biaxial["cohesion_micro"].iloc[0])
-    ident = {"material": f"bonded_brittle_beam_C{c_micro:g}", "preset": biaxial["preset"].iloc[0],
+    model = biaxial["bond_model"].iloc[0] if "bond_model" in biaxial else "brittle_beam"
+    ident = {"material": f"bonded_{model}_C{c_micro:g}", "preset": biaxial["preset"].iloc[0],
              "n_particles": int(biaxial["n_particles"].mean())}
 
     def add(prop, vals, n_runs, thesis, note, scene, wall):

@@ -99,19 +99,28 @@ scenes:
     base: {material: {density: 0.25}}
     grids: [*viscous_rates]
 
-  # Bonded BrittleBeam-analogue material. Uniaxial tension (rows bonded to the walls) -> tensile
-  # strength, Young's modulus; biaxial compression at several confining stresses -> peak sigma_1
-  # vs sigma_3 -> Mohr-Coulomb cohesion and friction angle (thesis: phi = 24 +/- 0.8 deg, macro
-  # cohesion = 0.28 x micro cohesion, tensile strength ~ cohesion). quick/paper: three seeds x
-  # three resolutions (the preset's size, ~0.7x and 0.5x of it); materials.csv uses the preset's
-  # own size (all seeds), results/calibration/bonded_resolution.csv all of them.
+  # The bonded (brittle) material of the chapters: ESyS-Particle's BrittleBeam as the thesis's
+  # scripts ran it (bond_model esys_thesis: size-scaled constants, ESyS's combined failure
+  # criterion with bending; no moments on broken bonds and new contacts, like ESyS's
+  # RotFriction: rolling_resistance bonds_only; docs/bonds.md). Uniaxial tension (rows bonded
+  # to the walls) -> tensile strength, Young's modulus; biaxial compression at several
+  # confining stresses -> peak sigma_1 vs sigma_3 -> Mohr-Coulomb cohesion and friction angle
+  # (thesis: phi = 24 +/- 0.8 deg, macro cohesion = 0.28 x micro cohesion, tensile strength ~
+  # cohesion; ESyS 2.3.5 in the thesis's order on its own packings: phi 34.1 deg, UCS 0.0196,
+  # cohesion 0.0052, tensile 0.0052). Confinements 0, 0.0025, 0.005 (ESyS's test: this material
+  # is ~5x weaker than brittle_beam's). dt = 0.5 x the bonds' critical step (~0.07 at r_min 0.2,
+  # above the thesis's 0.04: the size-scaled bonds are softer; strengths at 0.04 differ by ~5 %,
+  # docs/bonds.md). quick/paper: three seeds x three resolutions (the preset's size, ~0.7x and
+  # 0.5x of it); materials.csv uses the preset's own size (all seeds),
+  # results/calibration/bonded_esys_thesis_resolution.csv all of them.
   bonded_calibration_tension:
     family: bonded_tension
     base:
       seed: 1
       packing: {width: 20.0, height: 40.0, r_min: 0.2, r_max: 1.0}
       material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.01, tan_phi: 0.6,
-                 bond_detection_factor: 1.05, bond_model: brittle_beam, rot_damping: 0.01}
+                 bond_detection_factor: 1.05, bond_model: esys_thesis,
+                 rolling_resistance: bonds_only, rot_damping: 0.01}
       loading: {strain_rate: 1.0e-4, t0: 0, t1: 1000, confining_stress: 0.0, wall_mass: 10.0}
       run: {steps: 20000, dt_factor: 0.5, newton_damping: 0.2, record_every: 50,
             events_every: 50, snapshot_every: 0, vtk_every: 0, checkpoint_every: 0,
@@ -152,22 +161,23 @@ scenes:
     family: bonded_biaxial
     base:
       # confined samples need ~10 % strain to reach their peak: 2e-4 (smooth curves at this rate)
+      # (at dt ~0.07 20000 steps are ~0.28 strain: every peak is reached)
       loading: {strain_rate: 2.0e-4, t0: 1000, t1: 2000, confining_stress: 0.0, wall_mass: 10.0}
-      run: {steps: 80000}
+      run: {steps: 20000}
     presets:
       smoke:
-        run: {steps: 60000}
+        run: {steps: 20000}
       quick:
-        run: {steps: 80000}
+        run: {steps: 20000}
       paper:
         loading: {strain_rate: 1.0e-4}
-        run: {steps: 160000}
+        run: {steps: 40000}
     grids:
       - name: "s{s}"
         axes:
-          s: &confinements {key: loading.confining_stress, values: [0.0, 0.01, 0.02]}
+          s: &confinements {key: loading.confining_stress, values: [0.0, 0.0025, 0.005]}
         preset_values:
-          smoke: {s: [0.0, 0.005, 0.01, 0.02]}
+          smoke: {s: [0.0, 0.0025, 0.005, 0.01]}
       - {<<: *bonded_sizes_own, name: "w{w}_seed{seed}_s{s}",
          axes: {w: {key: [packing.width, packing.height], values: []},
                 seed: {key: seed, values: [2, 3]}, s: *confinements}}
@@ -175,28 +185,49 @@ scenes:
          axes: {w: {key: [packing.width, packing.height], values: []},
                 seed: {key: seed, values: [1, 2, 3]}, s: *confinements}}
 
-  # Experiments (docs/calibration.md): contact moments on intact bonds only (rolling resistance
-  # bonds_only), and moments limited by etaRoll = 0.1, on the calibration's tests; 3 seeds
-  # (smoke: 1) at the preset's size.
-  bonded_rolling_tension:
+  # The previous material, kept selectable so the change is measurable (materials.csv has both):
+  # bond_model brittle_beam (ESyS BrittleBeam constants with 2D mode set first: pi E, pi C, no
+  # size scaling; YADE's tension/shear breaking, no bending failure), moments on every contact;
+  # confinements 0, 0.01, 0.02; 3 seeds (smoke: 1) at the preset's size.
+  bonded_brittle_beam_tension:
     extends: bonded_calibration_tension
-    base: {material: {rolling_resistance: bonds_only}}
+    base: {material: {bond_model: brittle_beam, rolling_resistance: all_contacts}}
     grids: [&seeds_1_3 {name: "seed{seed}", axes: {seed: {key: seed, values: [1, 2, 3]}},
                         preset_values: {smoke: {seed: [1]}}}]
-  bonded_rolling_biaxial:
+  bonded_brittle_beam_biaxial:
     extends: bonded_calibration_biaxial
+    base:
+      material: {bond_model: brittle_beam, rolling_resistance: all_contacts}
+      run: {steps: 80000}
+    presets:
+      smoke: {run: {steps: 60000}}
+      quick: {run: {steps: 80000}}
+      paper: {run: {steps: 160000}}
+    grids: [&seeds_confinements_bb
+            {name: "seed{seed}_s{s}",
+             axes: {seed: {key: seed, values: [1, 2, 3]},
+                    s: {key: loading.confining_stress, values: [0.0, 0.01, 0.02]}},
+             preset_values: {smoke: {seed: [1]}}}]
+
+  # Experiments on the brittle_beam material (docs/calibration.md): contact moments on intact
+  # bonds only (rolling resistance bonds_only), and moments limited by etaRoll = 0.1; 3 seeds
+  # (smoke: 1) at the preset's size, against bonded_brittle_beam_*.
+  bonded_rolling_tension:
+    extends: bonded_brittle_beam_tension
     base: {material: {rolling_resistance: bonds_only}}
-    grids: [&seeds_confinements {name: "seed{seed}_s{s}",
-                                 axes: {seed: {key: seed, values: [1, 2, 3]}, s: *confinements},
-                                 preset_values: {smoke: {seed: [1]}}}]
+    grids: [*seeds_1_3]
+  bonded_rolling_biaxial:
+    extends: bonded_brittle_beam_biaxial
+    base: {material: {rolling_resistance: bonds_only}}
+    grids: [*seeds_confinements_bb]
   bonded_etaroll_tension:
-    extends: bonded_calibration_tension
+    extends: bonded_brittle_beam_tension
     base: {material: {eta_roll: 0.1}}
     grids: [*seeds_1_3]
   bonded_etaroll_biaxial:
-    extends: bonded_calibration_biaxial
+    extends: bonded_brittle_beam_biaxial
     base: {material: {eta_roll: 0.1}}
-    grids: [*seeds_confinements]
+    grids: [*seeds_confinements_bb]
 
   # Stability of the bonded material at its extremes (issue 4 item 7; rule dem_extremes ->
   # results/benchmarks/dem_extremes.csv): the smoke-size biaxial sample (10 x 20, confining 0.01)

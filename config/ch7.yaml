@@ -1,7 +1,9 @@
 # Chapter 7 (issue 6): oblique boudinage under pure shear, DEM only, model units.
 scenes:
   # Issue 6 / thesis ch. 7: oblique boudinage under pure shear, "ductile matrix" setup (DEM only,
-  # model units; scenes/ch7.py). A brittle bonded layer (BrittleBeam-analogue,
+  # model units; scenes/ch7.py). A brittle bonded layer (ESyS BrittleBeam as the thesis ran it:
+  # bond_model esys_thesis, no moments on broken bonds, docs/bonds.md; the previous material is
+  # bond_model brittle_beam with rolling_resistance all_contacts (docs/results/ch7: before/after);
   # micro cohesion `material.cohesion`, tan phi 0.6) dipping `geometry.dip` degrees down to the
   # right through the centre of a quasi-viscous matrix (alpha 0.1, k 1, rotational damping 0.01).
   # Side walls move apart (each at W eps_d: strain_rate = 2 eps_d = 4e-5 in the thesis, ramp
@@ -24,7 +26,8 @@ scenes:
       packing: {width: 800.0, height: 250.0, r_min: 0.2, r_max: 1.0}
       geometry: {dip: 10.0, thickness: 20.0, ends: open}
       material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.1, tan_phi: 0.6,
-                 bond_detection_factor: 1.05, bond_model: brittle_beam, stiffness: 1.0,
+                 bond_detection_factor: 1.05, bond_model: esys_thesis,
+                 rolling_resistance: bonds_only, stiffness: 1.0,
                  viscosity: 0.1, cutoff: 1.0, rot_damping: 0.01, layer_double: true}
       loading: {strain_rate: 4.0e-5, t0: 5000, t1: 10000, confining_stress: 0.01,
                 wall_mass: 10.0, final_strain: 0.5}

@@ -7,9 +7,12 @@
   ``-dip`` anticlockwise from +x; ``thickness``; ``length``; ``ends`` open / round_welded /
   square_welded, :func:`packing.regions.oblique_layer`) through the model centre are the
   brittle layer (tag 1), the others the matrix (tag 0);
-* layer discs: bonded ``CohFrictMat`` (BrittleBeam-analogue, ESyS 2D constants with
-  ``bond_model: brittle_beam``; micro cohesion ``material.cohesion``, tan phi 0.6); bonds only
-  between layer discs (made at the first step); after breaking, frictional contacts (mu = 0.6);
+* layer discs: bonded ``CohFrictMat``, ESyS's BrittleBeam as the thesis ran it with
+  ``bond_model: esys_thesis`` (the config's default; size-scaled constants, ESyS's combined
+  failure criterion with bending, ``rolling_resistance: bonds_only``; docs/bonds.md) or with
+  ESyS's 2D-first constants with ``brittle_beam``; micro cohesion ``material.cohesion``, tan phi
+  0.6; bonds only between layer discs (made at the first step); after breaking, frictional
+  contacts (mu = 0.6);
 * matrix: the quasi-viscous matrix (``NRotElastic`` k + ``LinearDashpot`` alpha, cutoff) in
   numba (:class:`yade_scripts.hooks.ViscousMatrixHook`). The hook acts on *every* pair of
   discs, layer included (thesis: ``elastic1``/``dashpot1`` with tag mask 0 act on all pairs, so
@@ -171,7 +174,9 @@ def build_boudinage_pure_shear(spec, O, packing) -> dict:
         walls[name] = bid
     # bonds made at touch (detection 1.0, then widened below for the bonding step); no
     # matrix-matrix interactions in YADE; Cundall-Strack contacts for the FrictMat matrix discs
-    O.engines = eng.bonded_engines(1.0, 0.0, avoid_mask=eng.AVOID_MASK, frictional=True)
+    O.engines = eng.bonded_engines(1.0, 0.0, avoid_mask=eng.AVOID_MASK, frictional=True,
+                                   rolling_resistance=m.get("rolling_resistance",
+                                                            "all_contacts"))
     # bonds at the first step between layer discs within bond_detection_factor of touching
     # (bonds.finish_bonding resets the factor to 1 after it)
     bonds.set_detection_factor(O, m["bond_detection_factor"])

@@ -139,7 +139,16 @@ def test_catalogue_names_unchanged():
         ["c0.01", "w20_seed2", "w20_seed3", "w14_seed1", "w14_seed2", "w14_seed3",
          "w10_seed1", "w10_seed2", "w10_seed3"]
     assert specs.preset_variants(CFG, "bonded_calibration_biaxial", "smoke") == \
-        ["s0", "s0.005", "s0.01", "s0.02"]
+        ["s0", "s0.0025", "s0.005", "s0.01"]
+    # the previous material (bond_model brittle_beam), kept beside the chapters' esys_thesis
+    assert specs.preset_variants(CFG, "bonded_brittle_beam_biaxial", "quick") == \
+        [f"seed{k}_s{s}" for k in (1, 2, 3) for s in ("0", "0.01", "0.02")]
+    for scene, model in (("bonded_calibration_biaxial", "esys_thesis"),
+                         ("bonded_brittle_beam_biaxial", "brittle_beam"),
+                         ("bonded_rolling_biaxial", "brittle_beam"),
+                         ("ch7_cohesion", "esys_thesis")):
+        variant = specs.preset_variants(CFG, scene, "quick")[0]
+        assert specs.resolve(CFG, scene, variant, "quick")["material"]["bond_model"] == model
     assert specs.preset_variants(CFG, "ch7_ends", "quick") == \
         ["open", "round_welded", "square_welded", "open.s2", "round_welded.s2",
          "square_welded.s2", "open.s3", "round_welded.s3", "square_welded.s3"]

@@ -31,6 +31,13 @@ class RunPaths:
         return [pattern.format(scene=scene, variant=v)
                 for v in scene_variants(config, scene, self.preset)]
 
+    def series_inputs(self, scene: str, variants, prefix: str = "") -> dict:
+        """Inputs of a table over finished runs: ``<prefix>specs``, ``<prefix>metas`` and
+        ``<prefix>series`` (spec.json, meta.json, timeseries.csv of each variant)."""
+        return {f"{prefix}{key}": self.scene_run_files(scene, variants, name)
+                for key, name in (("specs", "spec.json"), ("metas", "meta.json"),
+                                  ("series", "timeseries.csv"))}
+
     def probe_inputs(self, scene: str, variants) -> dict:
         """Inputs of a table over probe runs (rule probe): outcomes, series and specs."""
         return {"outcomes": self.scene_run_files(scene, variants, "outcome.json"),

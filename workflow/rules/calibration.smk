@@ -64,27 +64,40 @@ rule calibration_viscous_dashpot:
         "../scripts/calibration/viscous_dashpot.py"
 
 
-# the bonded calibration's runs at this preset: smoke one size and seed; quick/paper three
-# resolutions x three seeds (config preset_variants); materials.csv from the preset's own size
-CAL_T = specs.preset_variants(config, "bonded_calibration_tension", PRESET)
-CAL_B = specs.preset_variants(config, "bonded_calibration_biaxial", PRESET)
+# The bonded calibration of each bond model (config/calibration.yaml): esys_thesis, the
+# chapters' material (quick/paper: three resolutions x three seeds), and brittle_beam, the
+# previous one (the preset's size, three seeds), so that the change stays measurable.
+# materials.csv: both, from the preset's own size.
+CAL_BONDED = {
+    model: {
+        kind: (scene, specs.preset_variants(config, scene, PRESET))
+        for kind, scene in (("t_", f"{prefix}_tension"), ("b_", f"{prefix}_biaxial"))
+    }
+    for model, prefix in (
+        ("esys_thesis", "bonded_calibration"),
+        ("brittle_beam", "bonded_brittle_beam"),
+    )
+}
 
 
 rule calibration_bonded:
     input:
-        t_specs=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "spec.json"),
-        t_metas=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "meta.json"),
-        t_series=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "timeseries.csv"),
-        b_specs=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "spec.json"),
-        b_metas=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "meta.json"),
-        b_series=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "timeseries.csv"),
+        unpack(
+            lambda wc: {
+                k: v
+                for kind, (scene, variants) in CAL_BONDED[wc.model].items()
+                for k, v in PATHS.series_inputs(scene, variants, kind).items()
+            }
+        ),
     output:
-        runs="results/calibration/bonded_runs.csv",
-        rows="results/calibration/parts/bonded.csv",
-        resolution="results/calibration/bonded_resolution.csv",
-        figure="results/calibration/fig_bonded_calibration.png",
+        runs="results/calibration/bonded_{model}_runs.csv",
+        rows="results/calibration/parts/bonded_{model}.csv",
+        resolution="results/calibration/bonded_{model}_resolution.csv",
+        figure="results/calibration/fig_bonded_{model}_calibration.png",
+    wildcard_constraints:
+        model="|".join(CAL_BONDED),
     log:
-        "results/calibration/bonded.log",
+        "results/calibration/bonded_{model}.log",
     resources:
         mem_mb=1000,
         runtime=5,
@@ -92,66 +105,42 @@ rule calibration_bonded:
         "../scripts/calibration/bonded.py"
 
 
-# Experiment (docs/calibration.md): bending/twisting moments on intact bonds only
-# (material.rolling_resistance bonds_only) vs all contacts (default), preset's size, same seeds
-# and confinements. Its own target, not part of 'all'.
-RR_T = specs.preset_variants(config, "bonded_rolling_tension", PRESET)
-RR_B = specs.preset_variants(config, "bonded_rolling_biaxial", PRESET)
+# Experiments on the brittle_beam material (docs/calibration.md), against bonded_brittle_beam_*
+# (preset's size, same seeds and confinements); their own targets, not part of 'all':
+# rolling = bending/twisting moments on intact bonds only (material.rolling_resistance
+# bonds_only) vs all contacts; etaroll = moments of every contact limited by material.eta_roll
+# (YADE etaRoll, incremental moments) vs unlimited.
+BONDED_EXPERIMENTS = {
+    name: {
+        kind: (scene, specs.preset_variants(config, scene, PRESET))
+        for kind, scene in (
+            ("ref_t_", "bonded_brittle_beam_tension"),
+            ("ref_b_", "bonded_brittle_beam_biaxial"),
+            ("exp_t_", f"bonded_{name}_tension"),
+            ("exp_b_", f"bonded_{name}_biaxial"),
+        )
+    }
+    for name in ("rolling", "etaroll")
+}
 
 
-rule calibration_bonded_rolling:
+rule calibration_bonded_experiment:
     input:
-        ref_t_specs=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "spec.json"),
-        ref_t_metas=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "meta.json"),
-        ref_t_series=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "timeseries.csv"),
-        ref_b_specs=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "spec.json"),
-        ref_b_metas=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "meta.json"),
-        ref_b_series=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "timeseries.csv"),
-        exp_t_specs=PATHS.scene_run_files("bonded_rolling_tension", RR_T, "spec.json"),
-        exp_t_metas=PATHS.scene_run_files("bonded_rolling_tension", RR_T, "meta.json"),
-        exp_t_series=PATHS.scene_run_files("bonded_rolling_tension", RR_T, "timeseries.csv"),
-        exp_b_specs=PATHS.scene_run_files("bonded_rolling_biaxial", RR_B, "spec.json"),
-        exp_b_metas=PATHS.scene_run_files("bonded_rolling_biaxial", RR_B, "meta.json"),
-        exp_b_series=PATHS.scene_run_files("bonded_rolling_biaxial", RR_B, "timeseries.csv"),
+        unpack(
+            lambda wc: {
+                k: v
+                for kind, (scene, variants) in BONDED_EXPERIMENTS[wc.name].items()
+                for k, v in PATHS.series_inputs(scene, variants, kind).items()
+            }
+        ),
     output:
-        table="results/calibration/bonded_rolling_experiment.csv",
-        runs="results/calibration/bonded_rolling_runs.csv",
-        figure="results/calibration/fig_bonded_rolling_experiment.png",
+        table="results/calibration/bonded_{name}_experiment.csv",
+        runs="results/calibration/bonded_{name}_runs.csv",
+        figure="results/calibration/fig_bonded_{name}_experiment.png",
+    wildcard_constraints:
+        name="|".join(BONDED_EXPERIMENTS),
     log:
-        "results/calibration/bonded_rolling_experiment.log",
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    script:
-        "../scripts/calibration/bonded_rolling.py"
-
-
-# Experiment 2 (docs/calibration.md): moments of every contact limited by material.eta_roll
-# (YADE etaRoll, incremental moments) vs unlimited (default). Same script; not part of 'all'.
-ETA_T = specs.preset_variants(config, "bonded_etaroll_tension", PRESET)
-ETA_B = specs.preset_variants(config, "bonded_etaroll_biaxial", PRESET)
-
-
-rule calibration_bonded_etaroll:
-    input:
-        ref_t_specs=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "spec.json"),
-        ref_t_metas=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "meta.json"),
-        ref_t_series=PATHS.scene_run_files("bonded_calibration_tension", CAL_T, "timeseries.csv"),
-        ref_b_specs=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "spec.json"),
-        ref_b_metas=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "meta.json"),
-        ref_b_series=PATHS.scene_run_files("bonded_calibration_biaxial", CAL_B, "timeseries.csv"),
-        exp_t_specs=PATHS.scene_run_files("bonded_etaroll_tension", ETA_T, "spec.json"),
-        exp_t_metas=PATHS.scene_run_files("bonded_etaroll_tension", ETA_T, "meta.json"),
-        exp_t_series=PATHS.scene_run_files("bonded_etaroll_tension", ETA_T, "timeseries.csv"),
-        exp_b_specs=PATHS.scene_run_files("bonded_etaroll_biaxial", ETA_B, "spec.json"),
-        exp_b_metas=PATHS.scene_run_files("bonded_etaroll_biaxial", ETA_B, "meta.json"),
-        exp_b_series=PATHS.scene_run_files("bonded_etaroll_biaxial", ETA_B, "timeseries.csv"),
-    output:
-        table="results/calibration/bonded_etaroll_experiment.csv",
-        runs="results/calibration/bonded_etaroll_runs.csv",
-        figure="results/calibration/fig_bonded_etaroll_experiment.png",
-    log:
-        "results/calibration/bonded_etaroll_experiment.log",
+        "results/calibration/bonded_{name}_experiment.log",
     resources:
         mem_mb=1000,
         runtime=5,
@@ -161,7 +150,8 @@ rule calibration_bonded_etaroll:
 
 rule calibration_table:
     input:
-        parts=["results/calibration/parts/viscous.csv", "results/calibration/parts/bonded.csv"],
+        parts=["results/calibration/parts/viscous.csv"]
+        + expand("results/calibration/parts/bonded_{model}.csv", model=CAL_BONDED),
     output:
         "results/calibration/materials.csv",
     log:
