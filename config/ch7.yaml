@@ -9,8 +9,8 @@ scenes:
   # Side walls move apart (each at W eps_d: strain_rate = 2 eps_d = 4e-5 in the thesis, ramp
   # t0..t1); top/bottom walls push with confining_stress (the thesis's confining force f) x the
   # current side-wall distance. Steps from final_strain (thesis nt formula). dt = dt_factor x
-  # r_min sqrt(density/young): 0.05 x 0.2 = 0.01 at density 1 (the thesis's ductile dt 0.04 is
-  # above our critical estimate 0.014 of the BrittleBeam bond rotation of r = 0.2 discs).
+  # r_min sqrt(density/young): paper 0.2 x 0.2 = 0.04 at density 1, the thesis's (brittle_beam's
+  # unscaled bending needs dt_factor 0.05: its critical estimate for r = 0.2 discs is 0.014).
   # Presets: paper = the thesis's sizes (~180k particles, 800 x 250, layer 20 thick; eps_final
   # is not in the text: 0.5 assumed). quick = 1/10 size (80 x 24, layer 4 thick, ~1.75k discs),
   # mass scaling x16 (density 16 -> dt 0.04, the thesis's dt) and 6.25x faster loading
@@ -50,7 +50,9 @@ scenes:
         loading: {strain_rate: 2.5e-4, t0: 500, t1: 1000, final_strain: 0.25}
         run: {record_every: 100, events_every: 100, snapshot_every: 1720, checkpoint_every: 0,
               progress_seconds: 30}
-      paper: {}
+      # the thesis's dt 0.04 at density 1: accepted with the esys_thesis bonds (softer,
+      # size-scaled bending: critical step ~0.14 for r = 0.2), refused with brittle_beam's (0.014)
+      paper: {run: {dt_factor: 0.2}}
     preset_variants:
       smoke: [c0.15_f0.01]
     variants:
