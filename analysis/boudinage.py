@@ -130,6 +130,7 @@ def run_summary(spec: dict, ts: pd.DataFrame, events: pd.DataFrame, snapshots: l
         "block_length_max": float(lengths.max()) if len(lengths) else np.nan,
         "block_length_min": float(lengths.min()) if len(lengths) else np.nan,
         "structure": struct["type"], "structure_rule": struct.get("rule"),
+        "disaggregated": struct["disaggregated"],
         "necked_fraction": struct.get("necked_fraction"),
         "min_thickness_ratio": struct.get("min_thickness_ratio"),
         "first_fracture_strain": float(ff),
@@ -161,9 +162,3 @@ def envelope_for(materials: pd.DataFrame, micro_cohesion: float, prefix: str = "
     k = micro_cohesion / c_cal
     return MohrCoulomb(cohesion=k * val["cohesion"], phi_deg=val["friction_angle_deg"],
                        tensile=k * val["tensile_strength"])
-
-
-def monotone_increasing(values) -> bool:
-    """True if the sequence never decreases (NaN counts as +inf: e.g. never fractured)."""
-    v = np.nan_to_num(np.asarray(values, float), nan=np.inf)
-    return bool(np.all(v[1:] >= v[:-1]) and v[-1] > v[0])

@@ -8,6 +8,10 @@ neither fractured through nor necked.
 
 Decision rules, applied in order (thresholds are arguments, defaults below):
 
+0. ``n_blocks == 0``: no bonded block is left (every layer bond broken, or only fragments below
+   the block size): the layer is a band of unbonded grains, still viscous through the
+   matrix's pair forces. Its shape decides as in rule 1 (``intact`` / ``pinch-and-swell`` by
+   the thinnest station), with ``disaggregated`` True and the rule saying so.
 1. ``n_blocks <= 1``: no fracture has cut the layer. ``intact`` if the thinnest station of the
    layer is still >= ``intact_ratio`` (0.9) of the initial thickness (less than 10 % thinning is
    within the packing's roughness), else ``pinch-and-swell``. If no thickness ratio is given,
@@ -74,7 +78,12 @@ def classify_structure(
         "necked_fraction": necked_frac,
         "min_thickness_ratio": tr,
         "n_blocks": int(n_blocks),
+        "disaggregated": bool(n_blocks == 0),
     }
+    if n_blocks == 0:
+        kind = "intact" if np.isfinite(tr) and tr >= intact_ratio else "pinch-and-swell"
+        return {**out, "type": kind,
+                "rule": "0: no bonded block left (unbonded band), by its thinning"}
     if n_blocks <= 1:
         if np.isfinite(tr) and tr >= intact_ratio:
             return {**out, "type": "intact", "rule": "1: one block, no necking"}

@@ -14,7 +14,14 @@ def test_one_block_pinch_and_swell_or_intact():
     assert classify_structure(1, T)["type"] == "pinch-and-swell"
     assert classify_structure(1, T, min_thickness=1.5)["type"] == "pinch-and-swell"
     assert classify_structure(1, T, min_thickness=2.9)["type"] == "intact"
-    assert classify_structure(0, T)["type"] == "pinch-and-swell"
+    assert not classify_structure(1, T)["disaggregated"]
+
+
+def test_no_bonded_block_is_an_unbonded_band_judged_by_its_thinning():
+    thinned = classify_structure(0, T, min_thickness=1.4)
+    assert thinned["type"] == "pinch-and-swell" and thinned["disaggregated"]
+    assert thinned["rule"].startswith("0:")
+    assert classify_structure(0, T, min_thickness=2.8)["type"] == "intact"
 
 
 def test_drawn_vs_torn_by_neck_thickness():

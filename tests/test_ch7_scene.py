@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 from conftest import PY, ROOT, run_env
 
-from analysis.boudinage import monotone_increasing, run_summary
+from analysis.boudinage import run_summary
 from analysis.run_io import load_events, load_snapshots, load_timeseries
 from workflow import specs
 from yade_scripts.timestep import scene_dt
@@ -67,10 +67,23 @@ def test_ch7_matrix_keys_checked_before_any_run():
         specs.validate_config(cfg)
 
 
-def test_monotone_increasing_counts_nan_as_never():
-    assert monotone_increasing([0.01, 0.02, np.nan])
-    assert not monotone_increasing([0.02, 0.01, 0.03])
-    assert not monotone_increasing([np.nan, np.nan])
+def test_trend_passes_only_beyond_two_standard_errors():
+    from analysis.claims import resolved_sign, resolved_step, resolved_trend
+
+    a, b = [1.0, 1.1, 0.9], [2.0, 2.1, 1.9]  # means 1 and 2, SE 0.0577 each
+    assert resolved_trend([a, b]) == (True, "every step resolved (> 2 SE)")
+    assert not resolved_trend([b, a])[0] and "reversed" in resolved_trend([b, a])[1]
+    # a difference of 0.1 with SE 0.0816 combined: 1.2 SE, not resolved
+    ok, note = resolved_trend([a, [1.1, 1.2, 1.0]])
+    assert not ok and "not resolved" in note
+    d, res = resolved_step(a, b)
+    assert abs(d - 1.0) < 1e-12 and res
+    # one run per group: no scatter estimate, never resolved
+    assert resolved_step([1.0], [5.0]) == (4.0, False)
+    # "never" (all NaN) above any finite group only with never_as_inf
+    assert resolved_trend([a, [np.nan] * 3], never_as_inf=True)[0]
+    assert not resolved_trend([a, [np.nan] * 3])[0]  # skipped: one group left
+    assert resolved_sign([-1.0, -1.1, -0.9])[0] and not resolved_sign([-0.1, 0.2, -0.3])[0]
 
 
 def tiny_spec():

@@ -19,8 +19,10 @@ runs = pd.read_csv(sm.input.runs)
 mats = pd.read_csv(sm.input.materials)
 sel = runs[(runs["scene"] == sm.params.scene) & (runs["seed"] == runs["seed"].min())]
 fig, axes = plt.subplots(1, len(sel), figsize=(3.2 * len(sel), 3.2), squeeze=False)
+# the envelope of the runs' own bond model (materials.csv holds every calibrated model)
+model = spec_of(sm.input.example)["material"].get("bond_model", "brittle_beam")
 for ax, (_, r) in zip(axes[0], sel.sort_values(sm.params.by).iterrows(), strict=True):
-    env = envelope_for(mats, r["cohesion"])
+    env = envelope_for(mats, r["cohesion"], prefix=f"bonded_{model}_")
     s1 = r["s1_tail"]
     s3e, mode = sigma3_at_failure(s1, env)
     sig = np.linspace(-env.tensile, max(s1, env.tensile) * 1.2, 200)

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from analysis.boudinage import monotone_increasing
+from analysis.claims import mean_sd, resolved_sign, resolved_step, resolved_trend
 from workflow import specs
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
@@ -72,12 +72,13 @@ pd.concat([cost, pd.DataFrame([tot])]).to_csv(sm.output.cost, index=False)
 
 
 # ---- claims ----
-def ms(x):
-    x = np.asarray(x, float)
-    x = x[np.isfinite(x)]
-    if not len(x):
-        return "nan"
-    return f"{x.mean():.3g} +/- {x.std(ddof=1) if len(x) > 1 else 0:.2g} (n={len(x)})"
+ms = mean_sd
+
+
+def trend(groupby, increasing=True, never_as_inf=False):
+    """(pass, note) of a comparative claim over groups (ascending key), every step > 2 SE."""
+    return resolved_trend([g.to_numpy(float) for _, g in groupby], increasing,
+                          never_as_inf=never_as_inf)
 
 
 claims = []
@@ -86,6 +87,12 @@ claims = []
 def claim(cid, ref, statement, metric, measured, expected, ok):
     claims.append({"claim_id": cid, "thesis_ref": ref, "statement": statement, "metric": metric,
                    "measured": measured, "expected": expected, "pass": bool(ok)})
+
+
+def unbonded(r) -> str:
+    """Note of the runs whose layer kept no bonded block (analysis.structure rule 0)."""
+    n = int(r["disaggregated"].astype(bool).sum()) if "disaggregated" in r else 0
+    return f" (no bonded block left in {n} of {len(r)}: unbonded band)" if n else ""
 
 
 st = runs[runs["scene"] == "ch7_structure"]
@@ -108,41 +115,46 @@ for c, t in expect.items():
         claim(f"C7-cohesion-type-c{c:g}", "7.3.1, Fig 7-10",
               f"cohesion {c:g} (layer 80 wide in the thesis) gives {t}",
               "majority structure type over seeds", ", ".join(f"{k} x{n}" for k, n in
-                                                              types.items()),
-              t, types.index[0] == t)
+                                                              types.items())
+              + unbonded(r), t, types.index[0] == t)
 if len(co):
     g = co.groupby("cohesion")
-    means = g["block_length_mean"].mean()
+    bl = trend(g["block_length_mean"])
     claim("C7-block-length-cohesion", "7.3.2, Fig 7-18, Table 7-4",
           "block length increases with the layer cohesion",
           "mean block length per cohesion (mean +/- std over 3 seeds)",
-          "; ".join(f"c={c:g}: {ms(x)}" for c, x in g["block_length_mean"]),
-          "increasing with cohesion", monotone_increasing(means.to_numpy()))
+          "; ".join(f"c={c:g}: {ms(x)}" for c, x in g["block_length_mean"])
+          + f" ({bl[1]}; no blocks: skipped)",
+          "increasing with cohesion (every step > 2 SE)", bl[0])
     ff = g["first_fracture_strain"]
+    fft = trend(ff, never_as_inf=True)
     claim("C7-first-fracture-cohesion", "7.3.2, Fig 7-19 (elastic matrix; here ductile)",
           "the first fracture needs more strain at higher cohesion",
           "model extension at the 5th broken bond (nan: never) per cohesion, 3 seeds",
-          "; ".join(f"c={c:g}: {ms(x)}" for c, x in ff),
-          "increasing with cohesion", monotone_increasing(ff.mean().to_numpy()))
+          "; ".join(f"c={c:g}: {ms(x)}" for c, x in ff) + f" ({fft[1]})",
+          "increasing with cohesion (every step > 2 SE)", fft[0])
 ro = runs[(runs["scene"] == "ch7_rotation") & np.isclose(runs["cohesion"], 0.01)]
 if len(ro):
     g = ro.groupby("dip")
+    rt = trend(g["rotation_sign_fraction"])
     claim("C7-rotation-consistency-dip", "7.3.3, Figs 7-20, 7-21",
           "the higher the dip, the more consistently the blocks rotate the same way",
           "size-weighted fraction of blocks rotating with the majority sign, c = 0.01, 3 seeds",
-          "; ".join(f"dip {d:g}: {ms(x)}" for d, x in g["rotation_sign_fraction"]),
-          "increasing with dip", monotone_increasing(g["rotation_sign_fraction"].mean()))
+          "; ".join(f"dip {d:g}: {ms(x)}" for d, x in g["rotation_sign_fraction"])
+          + f" ({rt[1]})", "increasing with dip (every step > 2 SE)", rt[0])
     top = ro[ro["dip"] == ro["dip"].max()]
+    sg = resolved_sign(top["rotation_mean_sign"], negative=True)
     claim("C7-rotation-against-dip", "7.3.3, 7.5 (5)",
           "blocks rotate against the dip direction (anticlockwise = negative)",
           f"size-weighted mean sign of the final rotation at dip {ro['dip'].max():g}",
-          ms(top["rotation_mean_sign"]), "< 0", float(top["rotation_mean_sign"].mean()) < 0)
+          ms(top["rotation_mean_sign"]) + f" ({sg[1]})", "< 0 (> 2 SE)", sg[0])
     gm = ro.groupby("dip")["block_length_max"]
+    lt = trend(gm)
     claim("C7-longest-block-dip", "7.3.2, Table 7-4",
           "the longest block is longer for a higher dip",
           "longest block per run, c = 0.01, 3 seeds",
-          "; ".join(f"dip {d:g}: {ms(x)}" for d, x in gm),
-          "increasing with dip", monotone_increasing(gm.mean().to_numpy()))
+          "; ".join(f"dip {d:g}: {ms(x)}" for d, x in gm) + f" ({lt[1]})",
+          "increasing with dip (every step > 2 SE)", lt[0])
 
 def near(values, target, tol):
     v = np.asarray(values, float)
@@ -192,13 +204,14 @@ if len(el):
           ms(el["mean_angle_to_sigma1"]), "0 +/- 15", near(el["mean_angle_to_sigma1"], 0.0, 15.0))
 if len(el) and len(mx):
     a_el, a_mx = el["mean_angle_to_sigma1_normals"], mx["mean_angle_to_sigma1_normals"]
+    mc = resolved_step(a_el, a_mx)
     claim("C7-fracture-matrix-contrast", "7.3.2, Figs 7-16, 7-17, 7.4",
           "the matrix sets the fracture orientation: closer to sigma_1 in the elastic matrix "
           "than in the ductile one (same geometry, dip 30)",
           "mean acute angle crack (bond normals)-sigma_1: elastic vs ductile (ch7_matrix)",
-          f"elastic {ms(a_el)}; ductile {ms(a_mx)}", "elastic < ductile",
-          np.nanmean(a_el) < np.nanmean(a_mx) if np.isfinite(a_el).any()
-          and np.isfinite(a_mx).any() else False)
+          f"elastic {ms(a_el)}; ductile {ms(a_mx)}; ductile - elastic {mc[0]:+.3g}"
+          + ("" if mc[1] else " (not resolved)"), "elastic < ductile (> 2 SE)",
+          bool(mc[1] and mc[0] > 0))
     claim("C7-fracture-normal-ductile-d30", "7.3.2, Fig 7-16",
           "in a ductile matrix the fractures are normal to the layer, at dip 30 too",
           "mean acute angle crack (bond normals)-layer, ch7_matrix (ductile, dip 30, 3 seeds)",
@@ -206,11 +219,12 @@ if len(el) and len(mx):
           near(mx["mean_angle_to_layer_normals"], 90.0, 15.0))
 if len(el):
     g = el.groupby("cohesion")["first_fracture_strain"]
+    et = trend(g, never_as_inf=True)
     claim("C7-first-fracture-elastic", "7.3.2, Fig 7-19",
           "elastic matrix: the first fracture needs more strain at higher cohesion",
           "model extension at the 5th broken layer-layer bond (nan: never), 3 seeds",
-          "; ".join(f"c={c:g}: {ms(x)}" for c, x in g), "increasing with cohesion",
-          monotone_increasing(g.mean().to_numpy()))
+          "; ".join(f"c={c:g}: {ms(x)}" for c, x in g) + f" ({et[1]})",
+          "increasing with cohesion (every step > 2 SE)", et[0])
     want = {0.05: 0.031, 0.15: 0.077}
     got = g.mean()
     ok = all(c in got.index and np.isfinite(got[c]) and 0.5 <= got[c] / w <= 2.0
@@ -232,13 +246,15 @@ if len(cf):
                   "fractures, f = 0.03 domino from hybrid ones, high f slipped asymmetric "
                   "blocks from shear fractures; the classifier's closest type: domino)",
                   "majority structure type over 3 seeds (c = 0.01, layer 6 of 24 at quick)",
-                  ", ".join(f"{k} x{n}" for k, n in types.items()), t, types.index[0] == t)
+                  ", ".join(f"{k} x{n}" for k, n in types.items()) + unbonded(r), t,
+                  types.index[0] == t)
     g = cf.groupby("confining")["frac_tensile"]
+    cm = trend(g, increasing=False)
     claim("C7-confining-mode", "7.3.1, Figs 7-12, 7-13",
           "the higher the confining force, the less tensile the fractures (tensile, hybrid, "
           "shear)", "event-weighted tensile fraction of the layer's trace breaks, 3 seeds",
-          "; ".join(f"f={f:g}: {ms(x)}" for f, x in g), "decreasing with f",
-          monotone_increasing(-g.mean().to_numpy()))
+          "; ".join(f"f={f:g}: {ms(x)}" for f, x in g) + f" ({cm[1]})",
+          "decreasing with f (every step > 2 SE)", cm[0])
 lg = runs[runs["scene"] == "ch7_large"]
 if len(lg):
     types = lg["structure"].value_counts()
@@ -251,12 +267,14 @@ if len(lg):
 en = runs[runs["scene"] == "ch7_ends"]
 if len(en):
     g = en.groupby("ends")["end_rotation_excess"]
-    m = g.mean()
+    es = resolved_step(en[en["ends"] == "square_welded"]["end_rotation_excess"],
+                       en[en["ends"] == "open"]["end_rotation_excess"])
     claim("C7-ends-square", "7.3.4, Fig 7-22",
           "open ends disturb the end blocks; square welded ends remove the boundary effect",
           "end-block excess rotation: mean |rotation| of the two end blocks minus that of the "
           "inner blocks (deg), c = 0.01, dip 10",
-          "; ".join(f"{e}: {ms(x)}" for e, x in g), "square_welded < open",
-          bool("open" in m and "square_welded" in m and m["square_welded"] < m["open"]))
+          "; ".join(f"{e}: {ms(x)}" for e, x in g) + f"; open - square_welded {es[0]:+.3g}"
+          + ("" if es[1] else " (not resolved)"), "square_welded < open (> 2 SE)",
+          bool(es[1] and es[0] > 0))
 pd.DataFrame(claims, columns=["claim_id", "thesis_ref", "statement", "metric", "measured",
                               "expected", "pass"]).to_csv(sm.output.claims, index=False)
