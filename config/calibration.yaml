@@ -231,7 +231,9 @@ scenes:
 
   # Stability of the bonded material at its extremes (issue 4 item 7; rule dem_extremes ->
   # results/benchmarks/dem_extremes.csv): the smoke-size biaxial sample (10 x 20, confining 0.01)
-  # at every preset, loaded at 1e-3 so that bonds break, cohesion 1e-4..1, walls 100 and 1e4 x
+  # at every preset, the chapters' material (esys_thesis: dt ~0.09 at fraction 0.5), loaded at
+  # 1e-4 so that bonds break within ~0.1 strain (brittle_beam's table, at 1e-3 and its 10x
+  # smaller dt, the same strain: docs/benchmarks/dem_extremes_brittle_beam.csv), cohesion 1e-4..1, walls 100 and 1e4 x
   # stiffer, dt 0.1..0.9 of the critical step predicted from the packing's bonds and one above
   # it; the same model time in every case (12000 steps at dt fraction 0.5, t0/t1 and steps
   # scaled by 0.5 / fraction). A probe: each case is a run whose failure is its outcome
@@ -241,11 +243,11 @@ scenes:
     probe: true
     base:
       packing: {width: 10.0, height: 20.0}
-      loading: {strain_rate: 1.0e-3, confining_stress: 0.01}
+      loading: {strain_rate: 1.0e-4, confining_stress: 0.01}
       run: {record_every: 100, events_every: 100, progress_seconds: 60}
     presets:
       smoke: {run: {record_every: 100, events_every: 100, progress_seconds: 60}}
-      paper: {packing: {width: 10.0, height: 20.0}, loading: {strain_rate: 1.0e-3}}
+      paper: {packing: {width: 10.0, height: 20.0}, loading: {strain_rate: 1.0e-4}}
     variants:
       base: &dt05 {material: {cohesion: 0.01, wall_young_factor: 1.0},
                    loading: {t0: 500, t1: 1000}, run: {dt_factor: 0.5, steps: 12000}}
