@@ -48,6 +48,7 @@ include: "workflow/rules/calibration.smk"
 include: "workflow/rules/ch6_pure_shear.smk"
 include: "workflow/rules/ch7.smk"
 include: "workflow/rules/bench_sph.smk"
+include: "workflow/rules/bench_esys.smk"
 
 
 rule all:

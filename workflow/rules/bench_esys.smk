@@ -1,0 +1,23 @@
+# Issue 12 item 3(a): ESyS-Particle 2.3.5 and our runner side by side on the same packings and
+# bond pairs (esys_thesis bonds, rolling resistance on bonds only): 3 seeds x (tension + 3
+# confinements) -> results/benchmarks/esys_vs_ours.csv (docs/esys_vs_ours.md). Installs the
+# Debian package esys-particle when missing (scripts/install_esys.sh). Not in `all`; not needed
+# by `make reproduce` or `make test`. Runs are kept under results/benchmarks/esys_vs_ours/.
+
+
+rule esys_vs_ours:
+    output:
+        table="results/benchmarks/esys_vs_ours.csv",
+        runs="results/benchmarks/esys_vs_ours_runs.csv",
+    params:
+        module="benchmarks.esys.vs_ours",
+        py=PY,
+    log:
+        "results/benchmarks/esys_vs_ours.log",
+    threads: 2
+    resources:
+        mem_mb=2000,
+        runtime=120,
+    shell:
+        "bash scripts/install_esys.sh > {log} 2>&1 && OMP_WAIT_POLICY=PASSIVE"
+        " {params.py} -m {params.module} --slots {threads} --out {output.table} >> {log} 2>&1"
