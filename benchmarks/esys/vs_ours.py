@@ -121,11 +121,13 @@ def packing_from_geo(geo_path: Path, path: Path) -> dict:
 
 
 def scene_dt(spec: dict, pk: dict) -> float:
-    """Our scenes' dt for esys_thesis (scenes/calibration.py _bonded_setup)."""
-    from yade_scripts.timestep import esys_thesis_critical_dt
+    """Our scenes' dt for esys_thesis / brittle_beam (scenes/calibration.py _bonded_setup)."""
+    from yade_scripts.timestep import brittle_beam_critical_dt, esys_thesis_critical_dt
 
     m = spec["material"]
-    return spec["run"]["dt_factor"] * esys_thesis_critical_dt(
+    crit = (brittle_beam_critical_dt if m["bond_model"] == "brittle_beam"
+            else esys_thesis_critical_dt)
+    return spec["run"]["dt_factor"] * crit(
         pk["pos"], pk["radius"], m["density"], m["young"], m["poisson"],
         m["bond_detection_factor"])
 
@@ -164,6 +166,25 @@ def run_ours(spec: dict, packing: Path, out: Path, slots) -> None:
         subprocess.run(["nice", "-n", "5", sys.executable, "-m", "scenes.run_scene", "--spec",
                         str(out / "spec.json"), "--packing", str(packing), "--out", str(out)],
                        check=True, cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT)
+
+
+def check_pairs(spec: dict, packing: Path, out: Path, pairs: np.ndarray, slots) -> dict:
+    """Run our scene for 1 step (the bonding step) with a snapshot and compare the bonds YADE
+    made (intact after the step + the ones broken in it, events.csv) with ``pairs``."""
+    sp = json.loads(json.dumps(spec))
+    sp["run"].update({"steps": 1, "snapshot_every": 1, "record_every": 1, "events_every": 1})
+    run_ours(sp, packing, out, slots)
+    z = np.load(out / "snapshots" / "snap_000000001.npz")
+    ev = pd.read_csv(out / "events.csv")
+    made = {tuple(sorted(map(int, b))) for b in z["bonds"].reshape(-1, 2).tolist()}
+    made |= {tuple(sorted((int(a), int(b)))) for a, b in zip(ev["id1"], ev["id2"], strict=True)}
+    ids = z["ids"].astype(int)
+    if not (ids == np.arange(len(ids))).all():
+        raise ValueError("particle body ids are not 0..n-1: pair ids need mapping")
+    want = {tuple(map(int, q)) for q in pairs.tolist()}
+    return {"ours_bonds_made": len(made), "pairs_listed": len(want),
+            "pairs_only_ours": len(made - want), "pairs_only_list": len(want - made),
+            "broken_in_bonding_step": int((ev["step"] == 1).sum())}
 
 
 def esys_args(kind: str, spec: dict, pk: dict, dt: float, geo_path: Path, out: Path,
@@ -244,8 +265,12 @@ def esys_checks(out: Path, ts: pd.DataFrame, pk: dict):
     return ts, chk
 
 
+CURVES: dict = {}
+
+
 def per_run(kind, spec, meta, ts, code, n, name) -> dict:
-    row, _ = run_row(spec, {**meta, "n_particles": n}, ts, kind)
+    row, curve = run_row(spec, {**meta, "n_particles": n}, ts, kind)
+    CURVES[(code, name, int(spec["seed"]))] = curve
     steps = int(spec["run"]["steps"])
     wall = meta["wall_s"]
     row.update({"code": code, "test": name, "us_per_particle_step": 1e6 * wall / (n * steps),
@@ -313,6 +338,34 @@ def table(runs: pd.DataFrame, c_micro: float) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def figure(path: Path, seed: int) -> None:
+    """Stress-strain curves of both codes for one seed (tension stress shown negative)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    names = sorted({k[1] for k in CURVES if k[2] == seed})
+    for i, name in enumerate(names):
+        for code, ls in (("ours", "-"), ("esys", "--")):
+            c = CURVES.get((code, name, seed))
+            if c is None:
+                continue
+            sgn = -1.0 if name == "tension" else 1.0
+            ax.plot(sgn * c["strain"], sgn * c["stress"], ls, color=f"C{i}", lw=0.9,
+                    label=f"{name} ({'ours' if code == 'ours' else 'ESyS'})")
+    ax.set_xlabel("axial strain (compression +)")
+    ax.set_ylabel("axial stress (compression +)")
+    ax.set_xlim(-0.03, 0.08)
+    ax.legend(fontsize=6)
+    ax.set_title(f"ours (YADE, esys_thesis) vs ESyS-Particle 2.3.5, same packing, seed {seed}",
+                 fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
@@ -370,6 +423,21 @@ def main(argv=None) -> int:
                 ea = esys_args(kind, spec, pk, dt, gp, o_esys, a.esys_wall_k, a.esys_row_k,
                                a.esys_order)
                 jobs.append(("esys", (ea, o_esys, slots)))
+    pair_checks = {}
+    if not a.table_only and a.only in (None, "ours"):
+        for seed, _name, kind, spec, *_rest in todo:
+            if kind == "biaxial" and spec["loading"]["confining_stress"] == 0:
+                pk = dict(np.load(packing_path(a, seed)))
+                pairs = geo.bond_pairs(pk["pos"], pk["radius"],
+                                       spec["material"]["bond_detection_factor"])
+                try:
+                    pair_checks[seed] = check_pairs(spec, packing_path(a, seed), work
+                                                    / "paircheck" / f"seed{seed}", pairs, slots)
+                except Exception as e:  # reported, not fatal: the runs still compare
+                    pair_checks[seed] = {"pair_check_error": str(e)}
+                print("pair check", seed, pair_checks[seed], flush=True)
+        (work / "paircheck").mkdir(parents=True, exist_ok=True)
+        (work / "paircheck" / "pairs.json").write_text(json.dumps(pair_checks, indent=1))
     if jobs:
         with ThreadPoolExecutor(max_workers=max(2, a.slots)) as ex:
             futs = [ex.submit(run_ours if k == "ours" else run_esys, *args) for k, args in jobs]
@@ -403,6 +471,12 @@ def main(argv=None) -> int:
             r = per_run(kind, spec, meta, ts, code, n, name)
             r["n_bonds"] = nb
             r.update(chk)
+            pcf = work / "paircheck" / "pairs.json"
+            if code == "ours" and pcf.exists():
+                r.update(json.loads(pcf.read_text()).get(str(seed), {}))
+            if code == "esys" and "step_s" in meta:  # ESyS's own stepping, no Python loading
+                r["us_per_particle_step_esys_core"] = 1e6 * meta["step_s"] / (
+                    n * int(spec["run"]["steps"]))
             if code == "ours" and meta.get("dt") is not None:
                 r["dt_check"] = abs(meta["dt"] / scene_dt(spec, pk_of(seed)) - 1.0)
             rows.append(r)
@@ -415,6 +489,7 @@ def main(argv=None) -> int:
     runs.to_csv(out_csv.with_name(out_csv.stem + "_runs.csv"), index=False)
     tab = table(runs, float(todo[0][3]["material"]["cohesion"]))
     tab.to_csv(out_csv, index=False)
+    figure(out_csv.with_suffix(".png"), min(a.seeds))
     with pd.option_context("display.width", 200, "display.max_columns", 20):
         print(tab.to_string(index=False, float_format=lambda x: f"{x:.4g}"))
     return 0
