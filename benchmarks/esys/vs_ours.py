@@ -338,6 +338,27 @@ def table(runs: pd.DataFrame, c_micro: float) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def markdown(tab: pd.DataFrame) -> str:
+    """The table as markdown: mean +/- std (n) per code."""
+
+    def f(m, sd, n):
+        if not n:
+            return "-"
+        if not np.isfinite(sd):
+            return f"{m:.4g} (n {n})"
+        return f"{m:.4g} +/- {sd:.2g} (n {n})"
+
+    lines = ["| test | quantity | ours | ESyS | ours / ESyS | thesis | target | pass |",
+             "|---|---|---|---|---|---|---|---|"]
+    for _, r in tab.iterrows():
+        th = "" if not np.isfinite(r["thesis"]) else f"{r['thesis']:.4g}"
+        lines.append(f"| {r['test']} | {r['quantity']} | "
+                     f"{f(r['ours'], r['ours_std'], r['n_ours'])} | "
+                     f"{f(r['esys'], r['esys_std'], r['n_esys'])} | {r['ours_over_esys']:.3f} | "
+                     f"{th} | {r['target']} | {r['pass']} |")
+    return "\n".join(lines) + "\n"
+
+
 def figure(path: Path, seed: int) -> None:
     """Stress-strain curves of both codes for one seed (tension stress shown negative)."""
     import matplotlib
@@ -490,6 +511,7 @@ def main(argv=None) -> int:
     tab = table(runs, float(todo[0][3]["material"]["cohesion"]))
     tab.to_csv(out_csv, index=False)
     figure(out_csv.with_suffix(".png"), min(a.seeds))
+    out_csv.with_suffix(".md").write_text(markdown(tab))
     with pd.option_context("display.width", 200, "display.max_columns", 20):
         print(tab.to_string(index=False, float_format=lambda x: f"{x:.4g}"))
     return 0
