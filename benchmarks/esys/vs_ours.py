@@ -271,7 +271,7 @@ CURVES: dict = {}
 def per_run(kind, spec, meta, ts, code, n, name) -> dict:
     row, curve = run_row(spec, {**meta, "n_particles": n}, ts, kind)
     CURVES[(code, name, int(spec["seed"]))] = curve
-    steps = int(spec["run"]["steps"])
+    steps = int(meta.get("steps") or spec["run"]["steps"])
     wall = meta["wall_s"]
     row.update({"code": code, "test": name, "us_per_particle_step": 1e6 * wall / (n * steps),
                 "dt": meta.get("dt")})
@@ -390,7 +390,8 @@ def figure(path: Path, seed: int) -> None:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
-    ap.add_argument("--confinements", type=float, nargs="+", default=list(CONFINEMENTS))
+    ap.add_argument("--confinements", type=float, nargs="*", default=list(CONFINEMENTS),
+                    help="biaxial confining stresses (none: tension only)")
     ap.add_argument("--steps-tension", type=int, default=5000)
     ap.add_argument("--steps-biaxial", type=int, default=10000)
     ap.add_argument("--preset", default="quick")
@@ -447,7 +448,7 @@ def main(argv=None) -> int:
     pair_checks = {}
     if not a.table_only and a.only in (None, "ours"):
         for seed, _name, kind, spec, *_rest in todo:
-            if kind == "biaxial" and spec["loading"]["confining_stress"] == 0:
+            if kind == "tension":  # the bonding step is the same in every test
                 pk = dict(np.load(packing_path(a, seed)))
                 pairs = geo.bond_pairs(pk["pos"], pk["radius"],
                                        spec["material"]["bond_detection_factor"])
@@ -497,7 +498,7 @@ def main(argv=None) -> int:
                 r.update(json.loads(pcf.read_text()).get(str(seed), {}))
             if code == "esys" and "step_s" in meta:  # ESyS's own stepping, no Python loading
                 r["us_per_particle_step_esys_core"] = 1e6 * meta["step_s"] / (
-                    n * int(spec["run"]["steps"]))
+                    n * int(meta["steps"]))
             if code == "ours" and meta.get("dt") is not None:
                 r["dt_check"] = abs(meta["dt"] / scene_dt(spec, pk_of(seed)) - 1.0)
             rows.append(r)
