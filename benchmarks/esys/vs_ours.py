@@ -107,16 +107,17 @@ def packing_path(a, seed: int) -> Path:
 
 
 def packing_from_geo(geo_path: Path, path: Path) -> dict:
-    """A packing npz (pos, radius; index == the file's particle id) from an LSMGeometry file."""
+    """A packing npz (pos, radius; index = rank of the file's particle id: gengeo's ids have
+    gaps) from an LSMGeometry file; the file's own bonds (in those indices) beside it."""
     g = geo.read_geo(geo_path)
     order = np.argsort(g["id"])
-    if not (g["id"][order] == np.arange(len(order))).all():
-        raise ValueError(f"{geo_path}: particle ids are not 0..n-1")
     pk = {"pos": g["pos"][order], "radius": g["radius"][order]}
     if not path.exists():
         np.savez(path, **pk)
         if "bonds" in g:  # the file's own bond list, for comparison with ours
-            np.save(path.with_suffix(".bonds.npy"), np.sort(g["bonds"], axis=1))
+            rank = {int(i): k for k, i in enumerate(g["id"][order])}
+            b = np.array([[rank[int(x)], rank[int(y)]] for x, y in g["bonds"]], int)
+            np.save(path.with_suffix(".bonds.npy"), np.sort(b.reshape(-1, 2), axis=1))
     return pk
 
 
