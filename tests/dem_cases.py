@@ -336,6 +336,9 @@ def _failing_biaxial(use_raw: tuple, run: dict | None = None,
     spec = specs.resolve(cfg, "bonded_calibration_biaxial", "s0.01", "smoke")
     spec["loading"].update({"strain_rate": 1.0e-3, "t0": 0, "t1": 500})
     spec["run"].update(run or {})
+    # the sample these cases were designed on: brittle_beam bonds (the calibration scene's
+    # material is esys_thesis since issue 12; ``material`` selects it)
+    spec["material"].update({"bond_model": "brittle_beam", "rolling_resistance": "all_contacts"})
     spec["material"].update(material or {})
     pk = generate(spec["packing"]["width"], spec["packing"]["height"], spec["packing"]["r_min"],
                   spec["packing"]["r_max"], spec["seed"])
