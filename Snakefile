@@ -13,7 +13,7 @@ ROOT = Path(workflow.basedir)
 # catalogue of scenes lives in the files config.yaml includes (one per chapter).
 configfile: str(ROOT / "config.yaml")
 sys.path.insert(0, str(ROOT))
-from workflow import specs  # noqa: E402
+from workflow import claims_ledger, extremes_tables, reporting, specs  # noqa: E402, F401
 from workflow.environment import setup_environment, venv_python  # noqa: E402
 from workflow.runs import RunPaths, run_inputs  # noqa: E402, F401 - run_inputs: rules
 
@@ -38,6 +38,15 @@ PACKINGS = {spec["packing_id"]: spec for spec in RUNS.values() if spec["packing_
 # the simulate rule's
 PROBES = sorted(s for s, sc in config["scenes"].items() if sc.get("probe"))
 RUN_SCENES = sorted(s for s in config["scenes"] if s not in PROBES)
+# the runs the preset's chapter rules read (each scene's preset_variants)
+SELECTED_RUNS = {(s, v): RUNS[(s, v)] for s in config["scenes"]
+                 for v in specs.preset_variants(config, s, PRESET)}
+# report() flags of the rules (snakemake --report results/report.html: `make report`)
+REPORT = reporting.Report(RUNS, PRESET, RUN_ROOT, ROOT / "workflow/report",
+                          variants=lambda scene: specs.preset_variants(config, scene, PRESET))
+
+
+report: "workflow/report/workflow.rst"
 
 
 include: "workflow/rules/packing.smk"
@@ -48,6 +57,8 @@ include: "workflow/rules/calibration.smk"
 include: "workflow/rules/ch6_pure_shear.smk"
 include: "workflow/rules/ch7.smk"
 include: "workflow/rules/bench_sph.smk"
+include: "workflow/rules/claims.smk"
+include: "workflow/rules/stability.smk"
 
 
 rule all:
@@ -61,3 +72,11 @@ rule all:
         "results/figures/fig_6_6.png",
         "results/figures/fig_6_7.png",
         rules.ch7.input,
+        claims_ledger.LEDGER,
+
+
+onsuccess:
+    # pass / total per chapter from the claims ledger, if this checkout has one
+    summary = claims_ledger.summary_text(Path.cwd())
+    if summary:
+        print(summary)

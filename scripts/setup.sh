@@ -34,6 +34,16 @@ if [ ! -x /usr/bin/yade ] || [ ! -d /usr/lib/x86_64-linux-gnu/yade-double/py ]; 
     apt_install yade
 fi
 
+# 2b. Debian's chromium for the test that opens the HTML report (make test sets WITH_BROWSER=1;
+#     ~1-2 min once). Without root the browser part of that test is skipped, with the reason.
+if [ "${WITH_BROWSER:-0}" = 1 ] && ! command -v chromium >/dev/null; then
+    if [ "$(id -u)" = 0 ] || { command -v sudo >/dev/null && sudo -n true 2>/dev/null; }; then
+        apt_install chromium
+    else
+        say "chromium missing and no root: the report's browser check will be skipped"
+    fi
+fi
+
 # 3. The venv, rebuilt if it was made from another interpreter.
 if [ -x "$VENV/bin/python" ]; then
     base=$("$VENV/bin/python" -c 'import sys; print(sys.base_prefix)')

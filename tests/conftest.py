@@ -1,4 +1,5 @@
-"""Shared fixtures: the repository root, the venv interpreter, a small packing and spec."""
+"""Shared fixtures: the repository root, the venv interpreter, a small packing and spec, and the
+smoke workflow run once per session (tests/test_workflow.py and tests/test_report.py read it)."""
 
 from __future__ import annotations
 
@@ -22,6 +23,22 @@ def run_env() -> dict:
     env["OMP_WAIT_POLICY"] = "PASSIVE"
     env.setdefault("NUMBA_CACHE_DIR", str(ROOT / ".numba_cache"))
     return env
+
+
+def snakemake(*args, cwd=None, timeout=900, snakefile=None):
+    """``python -m snakemake -s <Snakefile> *args``, output captured."""
+    return subprocess.run([PY, "-m", "snakemake", "-s", str(snakefile or ROOT / "Snakefile"),
+                           *args], capture_output=True, text=True, timeout=timeout, cwd=cwd,
+                          env=run_env())
+
+
+@pytest.fixture(scope="session")
+def smoke_run(tmp_path_factory):
+    """The default workflow (`all`) at preset smoke in a fresh working directory, once per
+    session: (directory, completed process)."""
+    work = tmp_path_factory.mktemp("smoke_workflow")
+    r = snakemake("--cores", "2", "--config", "preset=smoke", "--directory", str(work))
+    return work, r
 
 
 @pytest.fixture(scope="session")

@@ -7,18 +7,13 @@ import subprocess
 
 import pandas as pd
 import pytest
-from conftest import PY, ROOT, run_env
+from conftest import PY, ROOT, run_env, snakemake
 
 pytestmark = pytest.mark.slow
 
 
-def snakemake(*args, cwd=None, timeout=900):
-    return subprocess.run([PY, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), *args],
-                          capture_output=True, text=True, timeout=timeout, cwd=cwd, env=run_env())
-
-
-def test_smoke_workflow_produces_the_figure(tmp_path):
-    r = snakemake("--cores", "2", "--config", "preset=smoke", "--directory", str(tmp_path))
+def test_smoke_workflow_produces_the_figure(smoke_run):
+    tmp_path, r = smoke_run
     assert r.returncode == 0, r.stderr[-3000:]
     fig = tmp_path / "results/figures/fig_calib_compression.png"
     assert fig.exists() and fig.stat().st_size > 10_000

@@ -55,7 +55,7 @@ rule sph_poiseuille_bench:
 
 rule sph_extremes_bench:
     output:
-        "results/benchmarks/sph_extremes.csv",
+        REPORT.extremes("results/benchmarks/sph_extremes.csv"),
     params:
         module="benchmarks.sph.extremes_bench",
         py=PY,

@@ -21,7 +21,9 @@ rule calibration_viscous:
         runs="results/calibration/viscous_runs.csv",
         rows="results/calibration/parts/viscous.csv",
         resolution="results/calibration/viscous_resolution.csv",
-        figure="results/calibration/fig_viscous_calibration.png",
+        figure=REPORT.figure("results/calibration/fig_viscous_calibration.png",
+                             "viscous calibration (no thesis number)", "calibration",
+                             "fig_viscous_calibration"),
     log:
         "results/calibration/viscous.log",
     resources:
@@ -93,7 +95,9 @@ rule calibration_bonded:
         runs="results/calibration/bonded_{model}_runs.csv",
         rows="results/calibration/parts/bonded_{model}.csv",
         resolution="results/calibration/bonded_{model}_resolution.csv",
-        figure="results/calibration/fig_bonded_{model}_calibration.png",
+        figure=REPORT.figure("results/calibration/fig_bonded_{model}_calibration.png",
+                             "bonded calibration, {model} (no thesis number)", "calibration",
+                             "fig_bonded_calibration"),
     wildcard_constraints:
         model="|".join(CAL_BONDED),
     log:
@@ -153,7 +157,8 @@ rule calibration_table:
         parts=["results/calibration/parts/viscous.csv"]
         + expand("results/calibration/parts/bonded_{model}.csv", model=CAL_BONDED),
     output:
-        "results/calibration/materials.csv",
+        REPORT.table("results/calibration/materials.csv", "materials", "calibration",
+                     "table_materials"),
     log:
         "results/calibration/materials.log",
     script:
@@ -193,7 +198,7 @@ rule dem_extremes:
         series=PATHS.scene_run_files("dem_extremes", DEM_EXTREMES, "outcome_timeseries.csv"),
         specs=PATHS.scene_run_files("dem_extremes", DEM_EXTREMES, "spec.json"),
     output:
-        "results/benchmarks/dem_extremes.csv",
+        REPORT.extremes("results/benchmarks/dem_extremes.csv"),
     log:
         "results/benchmarks/dem_extremes.log",
     script:

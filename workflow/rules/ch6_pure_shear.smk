@@ -18,7 +18,8 @@ rule ch6_viscosity_table:
         series=PATHS.scene_run_files(CH6, CH6_VARIANTS, "timeseries.csv"),
     output:
         runs="results/tables/pure_shear_6_3_runs.csv",
-        table="results/tables/viscosity_6_3.csv",
+        table=REPORT.table("results/tables/viscosity_6_3.csv", "viscosity 6.3", "ch6",
+                           "table_viscosity_6_3"),
     log:
         "results/tables/viscosity_6_3.log",
     script:
@@ -31,7 +32,7 @@ rule fig_6_6:
         series=PATHS.scene_run_files(CH6, CH6_VARIANTS, "timeseries.csv"),
         specs=PATHS.scene_run_files(CH6, CH6_VARIANTS, "spec.json"),
     output:
-        "results/figures/fig_6_6.png",
+        REPORT.figure("results/figures/fig_6_6.png", "6-6", "ch6", "fig_6_6"),
     params:
         viscosity=1000.0,
     log:
@@ -45,7 +46,7 @@ rule fig_6_7:
         runs="results/tables/pure_shear_6_3_runs.csv",
         table="results/tables/viscosity_6_3.csv",
     output:
-        "results/figures/fig_6_7.png",
+        REPORT.figure("results/figures/fig_6_7.png", "6-7", "ch6", "fig_6_7", scenes=[CH6]),
     log:
         "results/figures/fig_6_7.log",
     script:
@@ -80,7 +81,7 @@ rule ch6_extremes:
     input:
         **PATHS.probe_inputs("ch6_extremes", CH6_EXTREMES),
     output:
-        "results/benchmarks/coupling_extremes.csv",
+        REPORT.extremes("results/benchmarks/coupling_extremes.csv"),
     log:
         "results/benchmarks/coupling_extremes.log",
     script:

@@ -97,8 +97,9 @@ rule ch7_tables:
         blocks=[f"results/tables/ch7/{s}/{v}/blocks.csv" for s, v in CH7_RUNS],
     output:
         runs="results/tables/ch7_runs.csv",
-        table_7_4="results/tables/table_7_4.csv",
-        cost="results/tables/ch7_cost.csv",
+        table_7_4=REPORT.table("results/tables/table_7_4.csv", "Table 7-4", "ch7", "table_7_4"),
+        cost=REPORT.table("results/tables/ch7_cost.csv", "ch7 cost", "ch7", "table_ch7_cost",
+                          sub="Cost"),
         claims="results/claims/ch7.csv",
     log:
         "results/tables/ch7_tables.log",
@@ -112,7 +113,7 @@ rule fig_7_05:
         unpack(run_inputs(
             PATHS.scene_run_files("ch7_structure", CH7_VARIANTS["ch7_structure"], "meta.json"))),
     output:
-        "results/figures/fig_7_05.png",
+        REPORT.figure("results/figures/fig_7_05.png", "7-05", "ch7", "fig_7_05"),
     params:
         mode="final",
         title="Fig 7-5: boudin structures vs cohesion c and confining force f",
@@ -128,7 +129,7 @@ rule fig_7_06_08:
         unpack(run_inputs(
             lambda wc: [f"{RUN_ROOT}/ch7_structure/{CH7_EVOLUTION[wc.n]}/meta.json"])),
     output:
-        "results/figures/fig_7_{n}.png",
+        REPORT.figure("results/figures/fig_7_{n}.png", "7-{n}", "ch7", "fig_7_06_08"),
     wildcard_constraints:
         n="0[678]",
     params:
@@ -147,7 +148,7 @@ rule fig_7_10:
                 for v in CH7_VARIANTS["ch7_cohesion"]
                 if v.endswith(".s1")])),
     output:
-        "results/figures/fig_7_10.png",
+        REPORT.figure("results/figures/fig_7_10.png", "7-10", "ch7", "fig_7_10"),
     params:
         mode="final",
         title="Fig 7-10: final stages vs layer cohesion (seed 1)",
@@ -164,7 +165,8 @@ rule fig_7_11:
         runs="results/tables/ch7_runs.csv",
         materials="results/calibration/materials.csv",
     output:
-        "results/figures/fig_7_11.png",
+        REPORT.figure("results/figures/fig_7_11.png", "7-11", "ch7", "fig_7_11",
+                      scenes=["ch7_cohesion"]),
     params:
         scene="ch7_cohesion",
         by="cohesion",
@@ -185,7 +187,7 @@ rule fig_7_16:
         summaries=[f"results/tables/ch7/{s}/{v}/summary.json" for s, v in CH7_RUNS
                    if s not in ("ch7_elastic", "ch7_double")],
     output:
-        "results/figures/fig_7_16.png",
+        REPORT.figure("results/figures/fig_7_16.png", "7-16", "ch7", "fig_7_16"),
     params:
         column="angle_to_layer_deg",
         xlabel="angle trace - layer [deg] (90 = normal to the layer)",
@@ -208,7 +210,7 @@ rule fig_7_20_21:
                              for v in CH7_VARIANTS["ch7_rotation"]
                              if v.startswith(CH7_ROTATION[wc.n]) and v.endswith(".s1")],
     output:
-        "results/figures/fig_7_{n}.png",
+        REPORT.figure("results/figures/fig_7_{n}.png", "7-{n}", "ch7", "fig_7_20_21"),
     wildcard_constraints:
         n="2[01]",
     params:
@@ -224,7 +226,7 @@ rule fig_7_22:
         unpack(run_inputs(
             PATHS.scene_run_files("ch7_ends", CH7_VARIANTS["ch7_ends"], "meta.json"))),
     output:
-        "results/figures/fig_7_22.png",
+        REPORT.figure("results/figures/fig_7_22.png", "7-22", "ch7", "fig_7_22"),
     params:
         mode="final",
         title="Fig 7-22: layer ends (open, round welded, square welded)",
@@ -243,7 +245,7 @@ rule fig_7_17:
         summaries=[f"results/tables/ch7/ch7_elastic/{v}/summary.json"
                    for v in CH7_VARIANTS["ch7_elastic"]],
     output:
-        "results/figures/fig_7_17.png",
+        REPORT.figure("results/figures/fig_7_17.png", "7-17", "ch7", "fig_7_17"),
     params:
         column="angle_to_sigma1_deg",
         xlabel="angle trace - sigma_1 (vertical) [deg] (0 = parallel)",
@@ -263,7 +265,7 @@ rule fig_7_states:
             lambda wc: PATHS.scene_run_files(CH7_STATES[wc.n], CH7_S1[CH7_STATES[wc.n]],
                                              "meta.json"))),
     output:
-        "results/figures/fig_7_{n}.png",
+        REPORT.figure("results/figures/fig_7_{n}.png", "7-{n}", "ch7", "fig_7_states"),
     wildcard_constraints:
         n="09|12|14|18|19",
     params:
@@ -280,7 +282,7 @@ rule fig_7_15:
         unpack(run_inputs(
             PATHS.scene_run_files("ch7_double", CH7_VARIANTS["ch7_double"][:1], "meta.json"))),
     output:
-        "results/figures/fig_7_15.png",
+        REPORT.figure("results/figures/fig_7_15.png", "7-15", "ch7", "fig_7_15"),
     params:
         mode="evolution",
         title="Fig 7-15: evolution in the double matrix (elastic band c = 0.1, layer c = 0.01)",
@@ -297,7 +299,8 @@ rule fig_7_13:
         runs="results/tables/ch7_runs.csv",
         materials="results/calibration/materials.csv",
     output:
-        "results/figures/fig_7_13.png",
+        REPORT.figure("results/figures/fig_7_13.png", "7-13", "ch7", "fig_7_13",
+                      scenes=["ch7_confining"]),
     params:
         scene="ch7_confining",
         by="confining",

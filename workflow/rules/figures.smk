@@ -15,7 +15,8 @@ rule figure_stress_strain:
         summaries=lambda wc: PATHS.variant_files(
             config, STRESS_STRAIN_FIGURES[wc.name], "results/tables/{scene}/{variant}_summary.csv"),
     output:
-        "results/figures/{name}.png",
+        REPORT.figure("results/figures/{name}.png", "{name} (no thesis number)", "calibration",
+                      "fig_stress_strain"),
     wildcard_constraints:
         name="|".join(STRESS_STRAIN_FIGURES) or "^$",
     params:
