@@ -167,7 +167,8 @@ window.addEventListener("load", function () {
     import html as html_mod
 
     seen = json.loads(html_mod.unescape(m.group(1)))
-    assert "Loading Snakemake Report" not in seen[0]["text"]
+    first = seen[0]["view"]
+    assert first["category"] in seen[0]["text"] or first["subcategory"] in seen[0]["text"]
     lists = " ".join(v["text"] for v in seen if v["view"]["navbarMode"] == "subcategory")
     shown = {v["view"]["resultPath"]: v for v in seen
              if v["view"]["navbarMode"] == "resultinfo"}

@@ -103,11 +103,12 @@ class Report:
         """``report(path)`` with labels evaluated when the report is made: ``first`` (templates
         with the job's wildcards), the file, then the provenance of the runs behind it: the
         preset's variants of ``scenes`` if given (entries made from tables of a series), else
-        the runs among the job's inputs."""
+        the runs among the job's inputs (``scenes``: a list or a function of the wildcards)."""
 
         def labels(wildcards, input):
             wc = dict(wildcards.items())
-            keys = ([(s, v) for s in scenes for v in self.variants(s)] if scenes
+            sc = scenes(wildcards) if callable(scenes) else scenes
+            keys = ([(s, v) for s in sc for v in self.variants(s)] if sc
                     else runs_read(input, self.run_root))
             return {**{k: v.format(**wc) for k, v in first.items()},
                     "file": Path(path.format(**wc)).name,
@@ -117,8 +118,10 @@ class Report:
                       subcategory=sub, labels=labels)
 
     def figure(self, path: str, number: str, chapter: str, caption: str, scenes=()):
-        """A figure of the thesis, ``number`` e.g. '7-{n}' (wildcards allowed)."""
-        return self._flag(path, chapter, "Figures", caption, {"figure": f"Fig {number}"}, scenes)
+        """A figure of the thesis, ``number`` e.g. '7-{n}' (wildcards allowed; a figure with no
+        thesis number: a name, shown as given)."""
+        label = f"Fig {number}" if number[:1].isdigit() else number
+        return self._flag(path, chapter, "Figures", caption, {"figure": label}, scenes)
 
     def table(self, path: str, name: str, chapter: str, caption: str, scenes=(),
               sub: str = "Tables"):

@@ -16,7 +16,7 @@ rule figure_stress_strain:
             config, STRESS_STRAIN_FIGURES[wc.name], "results/tables/{scene}/{variant}_summary.csv"),
     output:
         REPORT.figure("results/figures/{name}.png", "{name} (no thesis number)", "calibration",
-                      "fig_stress_strain"),
+                      "fig_stress_strain", scenes=lambda wc: [STRESS_STRAIN_FIGURES[wc.name]]),
     wildcard_constraints:
         name="|".join(STRESS_STRAIN_FIGURES) or "^$",
     params:
