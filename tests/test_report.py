@@ -144,16 +144,17 @@ window.addEventListener("load", function () {
     app.setView(views[i]);
     setTimeout(function () {
       var img = document.querySelector("#app img[src^='data:image/png']");
-      seen.push({view: views[i], text: document.querySelector("#app").innerText,
+      seen.push({view: views[i], text: document.querySelector("#app").textContent,
                  img: img ? img.naturalWidth : 0});
       step(i + 1);
-    }, 100);
+    }, 300);
   }
   setTimeout(function () { step(0); }, 500);
 });
 </script>""".replace("FIGURES", json.dumps(figures))
     walked = tmp_path / "report_walk.html"
-    walked.write_text(html.replace("</body>", walk + "</body>"))
+    head, tail = html.rsplit("</body>", 1)  # the page's own (package sources hold others)
+    walked.write_text(head + walk + "</body>" + tail)
     t0 = time.time()
     r = subprocess.run([BROWSER, "--headless", "--no-sandbox", "--disable-gpu",
                         "--disable-background-networking", "--disable-component-update",
