@@ -3,8 +3,8 @@ smoke workflow run (conftest.smoke_run: no second workflow run).
 
 Checked: the page exists; every figure of `all` (every PNG the smoke run wrote to
 results/figures/, a fresh directory, so exactly `all`'s figures) is an entry under its thesis
-number, its embedded data is the file byte for byte and its caption names the preset and the
-seeds; the claims (per chapter and the ledger), the calibration table and the cost table are
+number, its embedded data is the file byte for byte and its label and caption name the preset
+and the seeds; the claims (per chapter and the ledger), the calibration table and the cost table are
 in it; every link of the page resolves (embedded data, in-page JavaScript or anchors, or a file
 next to the page). Then Debian's chromium opens the page headless, walks every
 category/subcategory and shows every figure, and the DOM after the scripts ran must list each
@@ -73,16 +73,18 @@ def test_every_figure_of_all_is_in_the_report_under_its_number(report):
         res = results[path]
         assert res["mime_type"] == "image/png"
         head, data = res["data_uri"].split(",", 1)
-        assert head == "data:image/png;base64"
+        assert head.startswith("data:image/png;") and head.endswith(";base64"), head
         assert base64.b64decode(data) == (work / path).read_bytes()
+        label = res["labels"]["figure"]
+        name, prov = label.split(reporting.SEP, 1)
         number = thesis_number(res["filename"])
         if number:
-            assert res["labels"]["figure"] == number
+            assert name == f"{number}: {res['filename']}"
             chapter = "ch" + number.split()[1].split("-")[0]
             if chapter in reporting.CATEGORIES:
                 assert in_category[path] == (reporting.category(chapter), "Figures")
-        assert res["labels"]["preset"] == "smoke" and res["labels"]["seeds"] not in ("", "-")
-        assert "smoke" in res["caption"] and "Seeds: " + res["labels"]["seeds"] in res["caption"]
+        assert prov.startswith("preset smoke, seeds ") and re.search(r"seeds \d", prov), prov
+        assert "smoke" in res["caption"] and prov.split(", runs")[0] in res["caption"]
 
 
 def test_claims_calibration_and_cost_tables_are_in_the_report(report):
@@ -125,6 +127,8 @@ window.addEventListener("load", function () {
   var views = [];
   Object.keys(categories).forEach(function (c) {
     Object.keys(categories[c]).forEach(function (s) {
+      // back to the menu first, as a reader clicks: the list is built when it is mounted
+      views.push({navbarMode: "menu"});
       views.push({navbarMode: "subcategory", category: c, subcategory: s});
     });
   });
@@ -168,9 +172,9 @@ window.addEventListener("load", function () {
     import html as html_mod
 
     seen = json.loads(html_mod.unescape(m.group(1)))
-    first = seen[0]["view"]
-    assert first["category"] in seen[0]["text"] or first["subcategory"] in seen[0]["text"]
-    lists = " ".join(v["text"] for v in seen if v["view"]["navbarMode"] == "subcategory")
+    subs = [v for v in seen if v["view"]["navbarMode"] == "subcategory"]
+    assert subs and all(v["view"]["category"] in v["text"] for v in subs)
+    lists = " ".join(v["text"] for v in subs)
     shown = {v["view"]["resultPath"]: v for v in seen
              if v["view"]["navbarMode"] == "resultinfo"}
     for path in figures:
@@ -180,4 +184,4 @@ window.addEventListener("load", function () {
         if number:
             assert number in lists
         assert shown[path]["img"] > 0, f"{name}: image not decoded"
-        assert "smoke" in shown[path]["text"] and "Seeds" in shown[path]["text"]
+        assert "smoke" in shown[path]["text"] and "seeds" in shown[path]["text"]

@@ -3,10 +3,10 @@
 Rules wrap their outputs in the methods of :class:`Report` (Snakemake's ``report()`` flag):
 a figure under its thesis number in its chapter's category, tables, claims, costs and the
 stability tables, each with a caption from ``workflow/report/<name>.rst``. Every entry carries
-labels computed when the report is made (from the resolved specs of the runs the job read):
-the thesis number, the file, the preset, the seeds, the runs and the keys that vary between them.
-Captions print those labels (``workflow/report/*.rst``, Jinja: the entry finds itself in
-``files`` by its output path).
+one label computed when the report is made (from the resolved specs of the runs the job read):
+the thesis number and file, then (after ``SEP``) the preset, the seeds, the runs and the keys
+that vary between them. Captions print the provenance part (``workflow/report/*.rst``, Jinja:
+the entry finds itself in ``files`` by its output path).
 
 ``CATEGORIES`` is the one place a chapter's category is named (a new chapter: one line).
 """
@@ -28,6 +28,8 @@ CATEGORIES = {
 # keys never reported as "varied": they name the run, not its parameters
 _NAMING_KEYS = {"seed", "variant", "scene", "packing_id", "preset"}
 _MAX_VARIED = 6
+# between an entry's name and its provenance in its label (captions print the part after it)
+SEP = " | "
 
 
 def category(chapter: str) -> str:
@@ -110,9 +112,13 @@ class Report:
             sc = scenes(wildcards) if callable(scenes) else scenes
             keys = ([(s, v) for s in sc for v in self.variants(s)] if sc
                     else runs_read(input, self.run_root))
-            return {**{k: v.format(**wc) for k, v in first.items()},
-                    "file": Path(path.format(**wc)).name,
-                    **provenance(self.runs, keys, self.preset)}
+            # one label: the report's page turns a second label whose two values split the
+            # entries in half into a toggle, and fails when they are not pairs of one entry
+            (kind, name), = first.items()
+            p = provenance(self.runs, keys, self.preset)
+            return {kind: f"{name.format(**wc)}: {Path(path.format(**wc)).name}{SEP}"
+                          f"preset {p['preset']}, seeds {p['seeds']}, runs {p['runs']}, "
+                          f"parameters varied {p['varied']}"}
 
         return report(path, caption=self.caption(caption), category=category(chapter),
                       subcategory=sub, labels=labels)

@@ -97,9 +97,10 @@ rule ch7_tables:
         blocks=[f"results/tables/ch7/{s}/{v}/blocks.csv" for s, v in CH7_RUNS],
     output:
         runs="results/tables/ch7_runs.csv",
-        table_7_4=REPORT.table("results/tables/table_7_4.csv", "Table 7-4", "ch7", "table_7_4"),
+        table_7_4=REPORT.table("results/tables/table_7_4.csv", "Table 7-4", "ch7", "table_7_4",
+                               scenes=CH7_SCENES),
         cost=REPORT.table("results/tables/ch7_cost.csv", "ch7 cost", "ch7", "table_ch7_cost",
-                          sub="Cost"),
+                          scenes=CH7_SCENES, sub="Cost"),
         claims="results/claims/ch7.csv",
     log:
         "results/tables/ch7_tables.log",
