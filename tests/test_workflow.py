@@ -9,6 +9,8 @@ import pandas as pd
 import pytest
 from conftest import PY, ROOT, run_env, snakemake
 
+from workflow import claims_ledger
+
 pytestmark = pytest.mark.slow
 
 
@@ -21,6 +23,13 @@ def test_smoke_workflow_produces_the_figure(smoke_run):
     assert summ["peak_stress"].iloc[0] > 0 and summ["young_modulus"].iloc[0] > 0
     for v in ("c0.01", "c0.02"):
         assert (tmp_path / f"results/runs/smoke/bonded_compression/{v}/meta.json").exists()
+    # the claims ledger: every chapter's claims, summarised at the end of the run (onsuccess)
+    ledger = pd.read_csv(tmp_path / claims_ledger.LEDGER)
+    assert list(ledger.columns) == claims_ledger.LEDGER_COLUMNS
+    assert set(ledger["chapter"]) == set(claims_ledger.CHAPTER_CLAIMS)
+    assert set(ledger["preset"]) == {"smoke"}
+    assert f"claims ledger {claims_ledger.LEDGER} (pass / total per chapter):" in (
+        r.stdout + r.stderr)
     # a second invocation finds everything up to date: nothing recomputed
     r2 = snakemake("--cores", "2", "--config", "preset=smoke", "--directory", str(tmp_path))
     assert r2.returncode == 0 and "Nothing to be done" in (r2.stdout + r2.stderr)
