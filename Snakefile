@@ -43,7 +43,8 @@ SELECTED_RUNS = {(s, v): RUNS[(s, v)] for s in config["scenes"]
                  for v in specs.preset_variants(config, s, PRESET)}
 # report() flags of the rules (snakemake --report results/report.html: `make report`)
 REPORT = reporting.Report(RUNS, PRESET, RUN_ROOT, ROOT / "workflow/report",
-                          variants=lambda scene: specs.preset_variants(config, scene, PRESET))
+                          variants=lambda scene: specs.preset_variants(config, scene, PRESET),
+                          probes=PROBES)
 
 
 report: "workflow/report/workflow.rst"

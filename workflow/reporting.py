@@ -88,10 +88,13 @@ def provenance(runs: dict, keys: list[tuple[str, str]], preset: str) -> dict[str
 class Report:
     """``report()`` flags for the rules; ``runs``: (scene, variant) -> resolved spec at
     ``preset``, ``run_root``: where the preset's runs live, ``captions``: the .rst directory,
-    ``variants``: scene -> the preset's variants (for entries built from tables, not runs)."""
+    ``variants``: scene -> the preset's variants (for entries built from tables, not runs),
+    ``probes``: the stability-probe scenes (not a chapter's claims' runs)."""
 
-    def __init__(self, runs: dict, preset: str, run_root: str, captions: Path, variants=None):
+    def __init__(self, runs: dict, preset: str, run_root: str, captions: Path, variants=None,
+                 probes=()):
         self.runs, self.preset, self.run_root = runs, preset, run_root
+        self.probes = set(probes)
         self.captions = Path(captions)
         self.variants = variants or (lambda scene: [])
 
@@ -135,7 +138,10 @@ class Report:
 
     def claims(self, path: str, chapter: str):
         """A chapter's claims table (pass/fail per thesis claim)."""
-        return self._flag(path, chapter, "Claims", "claims_chapter", {"table": f"{chapter} claims"})
+        scenes = sorted({s for s, _ in self.runs
+                         if s.startswith(f"{chapter}_") and s not in self.probes})
+        return self._flag(path, chapter, "Claims", "claims_chapter", {"table": f"{chapter} claims"},
+                          scenes)
 
     def ledger(self, path: str):
         return self._flag(path, "claims", "Ledger", "claims_ledger", {"table": "all chapters"})
