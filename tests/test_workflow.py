@@ -7,18 +7,15 @@ import subprocess
 
 import pandas as pd
 import pytest
-from conftest import PY, ROOT, run_env
+from conftest import PY, ROOT, run_env, snakemake
+
+from workflow import claims_ledger
 
 pytestmark = pytest.mark.slow
 
 
-def snakemake(*args, cwd=None, timeout=900):
-    return subprocess.run([PY, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), *args],
-                          capture_output=True, text=True, timeout=timeout, cwd=cwd, env=run_env())
-
-
-def test_smoke_workflow_produces_the_figure(tmp_path):
-    r = snakemake("--cores", "2", "--config", "preset=smoke", "--directory", str(tmp_path))
+def test_smoke_workflow_produces_the_figure(smoke_run):
+    tmp_path, r = smoke_run
     assert r.returncode == 0, r.stderr[-3000:]
     fig = tmp_path / "results/figures/fig_calib_compression.png"
     assert fig.exists() and fig.stat().st_size > 10_000
@@ -26,6 +23,13 @@ def test_smoke_workflow_produces_the_figure(tmp_path):
     assert summ["peak_stress"].iloc[0] > 0 and summ["young_modulus"].iloc[0] > 0
     for v in ("c0.01", "c0.02"):
         assert (tmp_path / f"results/runs/smoke/bonded_compression/{v}/meta.json").exists()
+    # the claims ledger: every chapter's claims, summarised at the end of the run (onsuccess)
+    ledger = pd.read_csv(tmp_path / claims_ledger.LEDGER)
+    assert list(ledger.columns) == claims_ledger.LEDGER_COLUMNS
+    assert set(ledger["chapter"]) == set(claims_ledger.CHAPTER_CLAIMS)
+    assert set(ledger["preset"]) == {"smoke"}
+    assert f"claims ledger {claims_ledger.LEDGER} (pass / total per chapter):" in (
+        r.stdout + r.stderr)
     # a second invocation finds everything up to date: nothing recomputed
     r2 = snakemake("--cores", "2", "--config", "preset=smoke", "--directory", str(tmp_path))
     assert r2.returncode == 0 and "Nothing to be done" in (r2.stdout + r2.stderr)
