@@ -118,11 +118,14 @@ def _load_f64(typingctx, addr):
 def _gone(inter_addr, phys_addr, off_geom, off_phys, off_coh, out):
     """Indices k of bonds that are no longer intact: interaction address 0 (no interaction),
     geom pointer null (not real), phys pointer not the bond's phys (null: not real; another:
-    remade after a break), or the bond's cohesionBroken set. Writes them to ``out[:n]``,
-    returns n. No allocation; only the held objects are dereferenced."""
+    remade after a break), or the bond's cohesionBroken set; retired bonds (address -1) are
+    skipped. Writes them to ``out[:n]``, returns n. No allocation; only the held objects are
+    dereferenced."""
     n = 0
     for k in range(inter_addr.shape[0]):
         a = inter_addr[k]
+        if a == -1:  # retired: already recorded (its objects may be gone)
+            continue
         if (a == 0 or _load_u64(a + off_geom) == 0
                 or _load_u64(a + off_phys) != phys_addr[k]
                 or _load_u8(phys_addr[k] + off_coh) != 0):
@@ -179,22 +182,6 @@ def _scan_esys(inter_addr, phys_addr, off_geom, off_phys, off_coh, fo, bend_fact
             fail[m] = k
             m += 1
     return n, m
-
-
-@njit(cache=True)
-def _gone_skip(inter_addr, phys_addr, off_geom, off_phys, off_coh, out):
-    """:func:`_gone` skipping the bonds already recorded (interaction address -1)."""
-    n = 0
-    for k in range(inter_addr.shape[0]):
-        a = inter_addr[k]
-        if a == -1:
-            continue
-        if (a == 0 or _load_u64(a + off_geom) == 0
-                or _load_u64(a + off_phys) != phys_addr[k]
-                or _load_u8(phys_addr[k] + off_coh) != 0):
-            out[n] = k
-            n += 1
-    return n
 
 
 N_FIELDS = 16  # normalForce, shearForce, moment_bending (3 each), 4 Reals, geom normal (3)
@@ -336,8 +323,7 @@ class RawBondReader:
     def gone(self) -> np.ndarray:
         """Indices (into the bond list) of bonds no longer intact (retired ones aside); a view,
         valid until the next call."""
-        kernel = _gone_skip if self.n_retired else _gone
-        n = kernel(self.inter_addr, self.phys_addr, *self.offsets, self._out)
+        n = _gone(self.inter_addr, self.phys_addr, *self.offsets, self._out)
         return self._out[:n]
 
     def retire(self, ks) -> None:
