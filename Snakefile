@@ -47,6 +47,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/calibration.smk"
 include: "workflow/rules/ch6_pure_shear.smk"
 include: "workflow/rules/ch7.smk"
+include: "workflow/rules/ch8.smk"
 include: "workflow/rules/bench_sph.smk"
 
 

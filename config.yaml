@@ -15,3 +15,4 @@ include:
   - config/calibration.yaml
   - config/ch6.yaml
   - config/ch7.yaml
+  - config/ch8.yaml

@@ -123,18 +123,21 @@ def disc_tags(spec, pos) -> np.ndarray:
     return np.where(lay, LAYER_TAG, np.where(el, ELASTIC_TAG, DUCTILE_TAG))
 
 
-def build_boudinage_pure_shear(spec, O, packing) -> dict:
+def add_discs(spec, O, pos, rad, tags, kind: str = "ductile", densities: dict | None = None,
+              layer_young: float | None = None):
+    """Materials (layer bonded, quasi-viscous matrix, [elastic matrix], walls, in this order)
+    and one disc per packing entry, material and group mask by ``tags`` (DUCTILE_TAG,
+    LAYER_TAG, ELASTIC_TAG), mass from ``material.density`` (or ``densities[tag]``), the layer
+    material's Young's modulus ``material.young`` (or ``layer_young``). Returns
+    ``(particle ids, wall material)``. Shared with the chapter-8 family (scenes/ch8.py)."""
     from yade import utils
 
-    m, ld = spec["material"], spec["loading"]
-    w, h = spec["packing"]["width"], spec["packing"]["height"]
-    pos, rad = packing["pos"], packing["radius"]
-    kind = matrix_type(spec)
-    tags = disc_tags(spec, pos)
+    m = spec["material"]
     model = m.get("bond_model", "brittle_beam")
     esys = model == "esys_thesis"  # no bond may break in the bonding step on YADE's constants
-    bmat = mat.bonded_material(O, m["young"], m["poisson"], m["density"], m["cohesion"],
-                               m["tan_phi"], label="layer", unbreakable_bonding=esys)
+    bmat = mat.bonded_material(O, m["young"] if layer_young is None else layer_young,
+                               m["poisson"], m["density"], m["cohesion"], m["tan_phi"],
+                               label="layer", unbreakable_bonding=esys)
     e_young = float(m.get("matrix_young", m["young"]))
     by_tag = {LAYER_TAG: bmat, DUCTILE_TAG: mat.matrix_material(O, m["young"])}
     if kind != "ductile":
@@ -147,9 +150,47 @@ def build_boudinage_pure_shear(spec, O, packing) -> dict:
     for (x, y), r, tg in zip(pos, rad, tags, strict=True):
         b = utils.sphere((float(x), float(y), 0.0), float(r), material=by_tag[int(tg)])
         b.state.blockedDOFs = "zXY"
-        mat.set_disc_mass(b, m["density"])
+        mat.set_disc_mass(b, (densities or {}).get(int(tg), m["density"]))
         b.groupMask = eng.MATRIX_MASK if tg == DUCTILE_TAG else eng.LAYER_MASK
         pids.append(O.bodies.append(b))
+    return pids, wmat
+
+
+def set_engines(spec, O) -> None:
+    """Engines of the boudinage scenes (shared with scenes/ch8.py): bonds made at touch
+    (detection 1.0), then widened to ``bond_detection_factor`` for the bonding step between
+    layer discs (bonds.finish_bonding resets it to 1 after it); no matrix-matrix interactions
+    in YADE; Cundall-Strack contacts for the FrictMat matrix discs; the run switches; the time
+    step known before the run."""
+    O.engines = eng.bonded_engines(1.0, 0.0, avoid_mask=eng.AVOID_MASK, frictional=True)
+    bonds.set_detection_factor(O, spec["material"]["bond_detection_factor"])
+    bonds.store_run_switches(O, spec)
+    O.dt = scene_dt(spec)
+
+
+def layer_bond_constants(m: dict, young=None, cohesion=None) -> dict:
+    """The layer bonds' constants (young, poisson, cohesion, tan_phi[, model]) of a material
+    block; ``young`` / ``cohesion`` replace the block's (scaled layers, scenes/ch8.py)."""
+    model = m.get("bond_model", "brittle_beam")
+    return {"young": m["young"] if young is None else young, "poisson": m["poisson"],
+            "cohesion": m["cohesion"] if cohesion is None else cohesion,
+            "tan_phi": m["tan_phi"], **({"model": model} if model == "esys_thesis" else {})}
+
+
+def sets_bond_constants(m: dict) -> bool:
+    """True if the bond model sets constants after the bonding step (brittle_beam,
+    esys_thesis); False: YADE's own radius-scaled constants (yade_scaled)."""
+    return m.get("bond_model", "brittle_beam") in ("brittle_beam", "esys_thesis")
+
+
+def build_boudinage_pure_shear(spec, O, packing) -> dict:
+    m, ld = spec["material"], spec["loading"]
+    w, h = spec["packing"]["width"], spec["packing"]["height"]
+    pos, rad = packing["pos"], packing["radius"]
+    kind = matrix_type(spec)
+    tags = disc_tags(spec, pos)
+    e_young = float(m.get("matrix_young", m["young"]))
+    pids, wmat = add_discs(spec, O, pos, rad, tags, kind)
     rmax = float(np.max(rad))
     # soft-bonded side walls (elastic / double): elastic matrix discs within r_max of an edge
     x = np.asarray(pos)[:, 0]
@@ -169,17 +210,9 @@ def build_boudinage_pure_shear(spec, O, packing) -> dict:
         bid = ctl.make_wall(O, c, half, wmat, dynamic=dyn, axis=axis, mass=wall_mass)
         O.bodies[bid].groupMask = eng.WALL_MASK
         walls[name] = bid
-    # bonds made at touch (detection 1.0, then widened below for the bonding step); no
-    # matrix-matrix interactions in YADE; Cundall-Strack contacts for the FrictMat matrix discs
-    O.engines = eng.bonded_engines(1.0, 0.0, avoid_mask=eng.AVOID_MASK, frictional=True)
-    # bonds at the first step between layer discs within bond_detection_factor of touching
-    # (bonds.finish_bonding resets the factor to 1 after it)
-    bonds.set_detection_factor(O, m["bond_detection_factor"])
-    bonds.store_run_switches(O, spec)
-    O.dt = scene_dt(spec)
-    beam = model in ("brittle_beam", "esys_thesis")  # constants set after the bonding step
-    layer_consts = {"young": m["young"], "poisson": m["poisson"], "cohesion": m["cohesion"],
-                    "tan_phi": m["tan_phi"], **({"model": model} if esys else {})}
+    set_engines(spec, O)
+    beam = sets_bond_constants(m)  # constants set after the bonding step
+    layer_consts = layer_bond_constants(m)
     # every bond first gets the elastic matrix's constants (interface = matrix bonds); the
     # LayerBonds hook then sets the layer-layer ones (scenes.ch7_matrix)
     consts = ((layer_consts if kind == "ductile" else

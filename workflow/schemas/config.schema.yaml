@@ -229,6 +229,10 @@ $defs:
                          description: "ch. 7 elastic matrix Young's modulus (default young)"}
           damping: {$ref: "#/$defs/nonneg",
                     description: "ch. 7 elastic: translational viscous damping (1/time)"}
+          layer_density: {$ref: "#/$defs/positive",
+                          description: "ch. 8: density of the bonded (layer / block) discs"}
+          layer_scale: {type: number, minimum: 1,
+                        description: "ch. 8: the layer's E, C and density x S"}
       loading:
         type: object
         additionalProperties: false
@@ -252,9 +256,9 @@ $defs:
           shear_rate: {$ref: "#/$defs/positive",
                        description: "ch. 8: engineering shear-strain rate (1 / model time)"}
           shear_velocity: {$ref: "#/$defs/positive",
-                           description: "ch. 8: the thesis's wall speed (each wall), with length_scale"}
-          length_scale: {$ref: "#/$defs/positive",
-                         description: "ch. 8: model height / the thesis's (for shear_velocity)"}
+                           description: "ch. 8: the thesis's wall speed (each wall), with reference_height"}
+          reference_height: {$ref: "#/$defs/positive",
+                             description: "ch. 8: the thesis model's height shear_velocity refers to"}
           speedup: {type: number, minimum: 1, description: "ch. 8: rates x F, duration / F"}
           final_shear_strain: {type: number, exclusiveMinimum: 0, maximum: 10,
                                description: "ch. 8: run.steps follows from it"}
