@@ -1,7 +1,8 @@
 # Chapter 8 (issue 13): boudinage under simple and sub-simple shear, DEM only, model units
-# (scenes/ch8.py, family boudinage_shear). Materials as ch. 7: brittle bonded layer
-# (BrittleBeam-analogue, micro cohesion `material.cohesion`, tan phi 0.6) in the quasi-viscous
-# matrix (alpha 0.1, k 1, rotational damping 0.01). Dextral shear: top wall +x, bottom wall -x
+# (scenes/ch8.py, family boudinage_shear). Materials are ch. 7's, taken from config/ch7.yaml
+# (`material_from: ch7_structure`: its base material block, the bond model included, lies under
+# ch. 8's; a change there is followed here): brittle bonded layer (micro cohesion
+# `material.cohesion`, the chapter's series) in the quasi-viscous matrix. Dextral shear: top wall +x, bottom wall -x
 # after the linear ramp t0..t1; the matrix discs within r_max of the top/bottom walls bonded to
 # them; side walls turning about their mid-points to atan(2 shift / height).
 #
@@ -37,13 +38,13 @@ scenes:
     # 8.4.1, Figs 8-6 .. 8-8: simple shear of the homogeneous matrix, 1.6e-6 per step
     # (4e-5 per time) to gamma = 0.7: strain linear in time, vertical markers at 35 deg
     family: boudinage_shear
+    # the material (bond model and constants, matrix) is chapter 7's, not a copy
+    material_from: ch7_structure
     base:
       seed: 1
       packing: {width: 600.0, height: 250.0, r_min: 0.2, r_max: 1.0}
       geometry: {setup: matrix}
-      material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 1.0, tan_phi: 0.6,
-                 bond_detection_factor: 1.05, bond_model: brittle_beam, stiffness: 1.0,
-                 viscosity: 0.1, cutoff: 1.0, rot_damping: 0.01, layer_double: true}
+      material: {cohesion: 1.0}
       loading: {mode: simple, shear_rate: 4.0e-5, t0: 5000, t1: 10000, wall_mass: 10.0,
                 final_shear_strain: 0.7}
       run: {steps: 1, dt_factor: 0.05, newton_damping: 0.0, record_every: 1000,
@@ -133,13 +134,15 @@ scenes:
     # dip). Cohesion 0.005 at every dip x 3 seeds; 0.003 and 0.01 at every dip (seed 1) and at
     # dip 15 x 3 seeds (the cohesion series of Fig 8-19). Fig 8-15 = d10.c0.005.s1.
     family: boudinage_shear
+    # the layer's and the matrix's material (bond model, E, nu, tan phi, matrix viscosity,
+    # rotational damping ...) are chapter 7's (config/ch7.yaml ch7_structure base), not a copy:
+    # only the cohesion (the chapter's series) and the quick/smoke scaling keys are ch. 8's
+    material_from: ch7_structure
     base:
       seed: 1
       packing: {width: 600.0, height: 290.0, r_min: 0.2, r_max: 1.0}
       geometry: {setup: layer, dip: 10.0, thickness: 20.0, ends: open, dip_direction: left}
-      material: {young: 1.0, poisson: 0.3, density: 1.0, cohesion: 0.005, tan_phi: 0.6,
-                 bond_detection_factor: 1.05, bond_model: brittle_beam, stiffness: 1.0,
-                 viscosity: 0.1, cutoff: 1.0, rot_damping: 0.01, layer_double: true}
+      material: {cohesion: 0.005}
       loading: {mode: simple, shear_velocity: 0.01, t0: 5000, t1: 10000, wall_mass: 10.0,
                 duration: 18000.0}
       run: {steps: 1, dt_factor: 0.05, newton_damping: 0.0, record_every: 2000,
@@ -266,6 +269,8 @@ scenes:
     base:
       material: {cohesion: 0.01}
       loading: {mode: pure, strain_rate: 3.0e-5, confining_stress: 0.01, final_strain: 0.47}
+      # its final state (O.save) is what ch8_two_stage continues
+      run: {save_state: true}
     presets:
       smoke: {packing: {height: 12.0}}
       quick: {packing: {height: 31.0}}
@@ -277,11 +282,13 @@ scenes:
 
   ch8_two_stage:
     # 8.5.5, Fig 8-32: stage 2, simple shear at 3.2e-6 per thesis step (8e-5 per time) to
-    # gamma 1.42, from stage 1's final state (continue_from: its final snapshot is a declared
-    # input, workflow/rules/ch8.smk)
+    # gamma 1.42, continuing stage 1's run (continue_from: the runner loads its final state,
+    # snapshots/final_state.yade.gz, a declared input: workflow/rules/ch8.smk); the shear ramps
+    # in over t0..t1 of this stage
     extends: ch8_pure_stage
     base:
       loading: {mode: simple, shear_rate: 8.0e-5, final_shear_strain: 1.42}
+      run: {save_state: false}
     preset_variants:
       smoke: [s1]
     grids:
@@ -299,6 +306,7 @@ scenes:
     base:
       loading: {mode: sub_simple, strain_rate: 3.0e-5, shear_rate: 4.0e-5,
                 confining_force: 0.0, confining_stress: 0.001, final_shear_strain: 0.62}
+      run: {save_state: false}
     presets:
       smoke: {loading: {confining_stress: 0.02}}
       quick: {loading: {confining_stress: 0.02}}
@@ -313,6 +321,7 @@ scenes:
     extends: ch8_pure_stage
     base:
       loading: {mode: simple, shear_rate: 4.0e-5, final_shear_strain: 0.62}
+      run: {save_state: false}
     preset_variants:
       smoke: [s1]
     grids:

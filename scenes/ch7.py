@@ -162,7 +162,9 @@ def set_engines(spec, O) -> None:
     layer discs (bonds.finish_bonding resets it to 1 after it); no matrix-matrix interactions
     in YADE; Cundall-Strack contacts for the FrictMat matrix discs; the run switches; the time
     step known before the run."""
-    O.engines = eng.bonded_engines(1.0, 0.0, avoid_mask=eng.AVOID_MASK, frictional=True)
+    O.engines = eng.bonded_engines(
+        1.0, 0.0, avoid_mask=eng.AVOID_MASK, frictional=True,
+        rolling_resistance=spec["material"].get("rolling_resistance", "all_contacts"))
     bonds.set_detection_factor(O, spec["material"]["bond_detection_factor"])
     bonds.store_run_switches(O, spec)
     O.dt = scene_dt(spec)

@@ -58,14 +58,14 @@ density before S (default
 written by :func:`derive` into ``loading.applied`` and ``material.applied`` (the configured
 keys stay as they are: variant names and claims use the thesis's values).
 
-Two-stage runs (``continue_from: {scene, variant}``, 8.5.5): the second stage starts from the
-first stage's final state, passed as the packing (the final snapshot ``snap_<steps>.npz``, a
-declared output of the first stage, workflow/rules/ch8.smk): discs at their final positions and
-velocities with their tags, the walls at the discs' bounding box, the top/bottom rows taken
-there, and *only the bonds still active* at the end of stage 1 re-made (created by hand,
-:func:`bond_listed_pairs`; broken pairs in contact stay frictional contacts). What this loses
-against a checkpoint restart (the bonds' elastic prestress and the contacts' shear history):
-see docs/results/ch8.md.
+Two-stage runs (``continue_from: {scene, variant}``, 8.5.5): the second stage continues the
+first stage's run itself, not a copy of its state: the first stage (``run.save_state: true``)
+saves its final state with ``O.save`` (``snapshots/final_state.yade.gz`` + ``.json``, a declared
+output of its run); the runner loads it (``O.load``, scenes/run_scene.py), so the discs, the
+bonds with their current elastic forces and moments, the broken pairs' and the matrix's
+contacts with their shear history, the walls and YADE's step counter are the first stage's;
+:func:`continue_boudinage_shear` then swaps the boundaries to this stage's loading and the
+runner attaches this stage's controllers (their ramp from the stage's own step 0).
 """
 
 from __future__ import annotations
@@ -77,7 +77,6 @@ import numpy as np
 from packing import regions
 from scenes import ch7
 from scenes.registry import BONDED_KEYS, PACKING_KEYS, RUN_KEYS, ConfigError, Family
-from yade_scripts import bonds
 from yade_scripts import controllers as ctl
 from yade_scripts import engines as eng
 from yade_scripts.timestep import scene_dt
@@ -141,39 +140,13 @@ def _walls(O, wmat, box, rmax, dynamic_tb: bool, wall_mass: float) -> dict:
     return out
 
 
-def bond_listed_pairs(O, pairs) -> int:
-    """Make exactly ``pairs`` (body ids) bonded before the first step (continued stages):
-    interactions created by hand while the cohesive Ip2 functor's ``setCohesionNow`` is on
-    (they become cohesive), then ``setCohesionNow`` off, so that the contacts the collider finds
-    at the first step, broken pairs still touching included, stay frictional. Returns the
-    number made."""
-    from yade import utils
-
-    ip2 = [f for e in O.engines if type(e).__name__ == "InteractionLoop"
-           for f in e.physDispatcher.functors
-           if type(f).__name__ == "Ip2_CohFrictMat_CohFrictMat_CohFrictPhys"]
-    n = 0
-    for a, b in pairs:
-        utils.createInteraction(int(a), int(b))
-        n += 1
-    for f in ip2:
-        f.setCohesionNow = False
-    return n
-
-
 def build_boudinage_shear(spec, O, packing) -> dict:
     m, ld = spec["material"], spec["loading"]
     mode = ld.get("mode", "simple")
     pos = np.asarray(packing["pos"], float)[:, :2]
     rad = np.asarray(packing["radius"], float)
-    state = "bonds" in packing  # a continued stage: the previous stage's final snapshot
-    if state:
-        special = np.asarray(packing["tag"]) == LAYER_TAG
-        box = (float((pos[:, 0] - rad).min()), float((pos[:, 0] + rad).max()),
-               float((pos[:, 1] - rad).min()), float((pos[:, 1] + rad).max()))
-    else:
-        special = special_mask(spec, pos)
-        box = (0.0, spec["packing"]["width"], 0.0, spec["packing"]["height"])
+    special = special_mask(spec, pos)
+    box = (0.0, spec["packing"]["width"], 0.0, spec["packing"]["height"])
     rows_b, rows_t = _rows(spec, pos, special, box) if mode != "pure" else (
         np.zeros(len(pos), bool),) * 2
     mat_tags = np.where(special, LAYER_TAG, DUCTILE_TAG)
@@ -184,23 +157,10 @@ def build_boudinage_shear(spec, O, packing) -> dict:
     pids, wmat = ch7.add_discs(spec_m, O, pos, rad, mat_tags, "ductile",
                                densities={LAYER_TAG: lm["layer_density"]},
                                layer_young=lm["young"])
-    if state:
-        vel = np.asarray(packing["vel"], float)
-        om = np.asarray(packing["angvel"], float)
-        for k, i in enumerate(pids):
-            O.bodies[i].state.vel = tuple(float(v) for v in vel[k])
-            O.bodies[i].state.angVel = tuple(float(v) for v in om[k])
     rmax = float(rad.max())
     walls = _walls(O, wmat, box, rmax, mode in ("sub_simple", "pure"),
                    ld.get("wall_mass", 10.0))
     ch7.set_engines(spec, O)
-    n_state_bonds = 0
-    if state:
-        # bonds: exactly the previous stage's active ones (ids -> this scene's ids)
-        old = {int(o): pids[k] for k, o in enumerate(np.asarray(packing["ids"]))}
-        pairs = [(old[int(a)], old[int(b)]) for a, b in np.asarray(packing["bonds"])]
-        bonds.set_detection_factor(O, 1.0)
-        n_state_bonds = bond_listed_pairs(O, pairs)
     tags = np.where(rows_b | rows_t, ROW_TAG, mat_tags)
     t = rmax
     force_walls = mode in ("sub_simple", "pure")
@@ -228,8 +188,79 @@ def build_boudinage_shear(spec, O, packing) -> dict:
     if mode != "pure":
         info["rows"] = {"bottom_row": [pids[i] for i in np.flatnonzero(rows_b)],
                         "top_row": [pids[i] for i in np.flatnonzero(rows_t)]}
-    if state:
-        info["continued"] = {"n_bonds": n_state_bonds, "n_discs": len(pids)}
+    return info
+
+
+def continue_boudinage_shear(spec, O, prev: dict) -> dict:
+    """A second stage (``continue_from``, 8.5.5) on the first stage's final state, loaded by the
+    runner (``O.load``: discs, bonds with their current elastic forces and moments, frictional
+    contacts with their shear history, walls, step and time as the first stage left them).
+    Only the boundaries change to this stage's ``loading.mode``: top/bottom walls kinematic
+    (simple) or free along y (sub_simple, pure), every wall at rest (this stage's loading ramps
+    from its own step 0, t0..t1, as a fresh run's does; the permanent forces of force walls
+    cleared), the matrix discs whose centre lies within r_max of the top/bottom walls' inner
+    faces bonded to them (simple, sub_simple: tag 8, at rest, no spin), reference width, height
+    and shear offset taken at the walls' current places. Returns this stage's info
+    (``step0``, ``time0``: YADE's step and time at the start)."""
+    ld = spec["loading"]
+    mode = ld.get("mode", "simple")
+    wl = {k: int(prev["walls"][k][0]) for k in ("left", "right", "bottom", "top")}
+    t = float(prev["wall_half"])
+    pids = [int(i) for i in prev["particle_ids"]]
+    force_walls = mode in ("sub_simple", "pure")
+    mass = float(ld.get("wall_mass", 10.0))
+    for name, bid in wl.items():
+        b = O.bodies[bid]
+        if name in ("bottom", "top"):
+            O.forces.setPermF(bid, (0.0, 0.0, 0.0))
+            if force_walls:  # as ctl.make_wall(dynamic=True, axis=1)
+                b.dynamic = True
+                b.state.mass, b.state.inertia = mass, (mass, mass, mass)
+                b.state.blockedDOFs = "xzXYZ"
+            else:
+                b.dynamic = False
+        b.state.vel = (0.0, 0.0, 0.0)
+        b.state.angVel = (0.0, 0.0, 0.0)
+    pos = np.array([[O.bodies[i].state.pos[0], O.bodies[i].state.pos[1]] for i in pids])
+    old_tags = np.asarray(prev["tags"])
+    special = old_tags == LAYER_TAG
+    x0, x1 = O.bodies[wl["left"]].state.pos[0] + t, O.bodies[wl["right"]].state.pos[0] - t
+    y0, y1 = O.bodies[wl["bottom"]].state.pos[1] + t, O.bodies[wl["top"]].state.pos[1] - t
+    box = (float(x0), float(x1), float(y0), float(y1))
+    if mode != "pure":
+        rows_b, rows_t = _rows(spec, pos, special, box)
+    else:
+        rows_b = rows_t = np.zeros(len(pids), bool)
+    rows = rows_b | rows_t
+    for k in np.flatnonzero(rows):
+        st = O.bodies[pids[k]].state
+        st.vel, st.angVel = (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
+    # a row of the first stage that is not one now moves freely again
+    for k in np.flatnonzero((old_tags == ROW_TAG) & ~rows):
+        O.bodies[pids[k]].state.blockedDOFs = "zXY"
+    tags = np.where(rows, ROW_TAG, np.where(special, LAYER_TAG, DUCTILE_TAG))
+    w, h = box[1] - box[0], box[3] - box[2]
+    info = {
+        **prev,
+        "walls": {"left": [wl["left"], 0, t], "right": [wl["right"], 0, -t],
+                  "bottom": [wl["bottom"], 1, t, force_walls],
+                  "top": [wl["top"], 1, -t, force_walls],
+                  "top_shear": [wl["top"], 0, 0.0], "bottom_shear": [wl["bottom"], 0, 0.0]},
+        "tags": [int(v) for v in tags],
+        "width0": w,
+        "height0": h,
+        "x_rel0": float(O.bodies[wl["top"]].state.pos[0] - O.bodies[wl["bottom"]].state.pos[0]),
+        "box0": list(box),
+        "bond_constants": None,  # the first stage's bonds keep theirs
+        "domain": [box[0] - 2 * w, box[1] + 2 * w, box[2] - h, box[3] + h],
+        "step0": int(O.iter),
+        "time0": float(O.time),
+        "continued": {"n_discs": len(pids), "first_stage_step": int(O.iter)},
+    }
+    info.pop("rows", None)
+    if mode != "pure":
+        info["rows"] = {"bottom_row": [pids[i] for i in np.flatnonzero(rows_b)],
+                        "top_row": [pids[i] for i in np.flatnonzero(rows_t)]}
     return info
 
 
@@ -361,4 +392,5 @@ BOUDINAGE_SHEAR = Family(
      "loading": ("t0", "t1"), "run": RUN_KEYS, "guards": ("max_speed",),
      "geometry": ("setup",)},
     hooks=hooks_boudinage_shear, derive=derive, check=check,
+    continue_state=continue_boudinage_shear,
     doc="ch. 8: matrix / rigid block / oblique layer under simple, sub-simple or pure shear")

@@ -44,7 +44,10 @@ class Family:
     - ``derive(spec)``: fills derived values (``run.steps``) before the checks;
     - ``check(spec, where)``: raises :class:`ConfigError` on inconsistent values;
     - ``uses_packing``: the scene is built on a packing (``packing.*`` keys, a packing job);
-    - ``checks_own_steps``: the runner, not resolution, refuses a step budget over max_steps.
+    - ``checks_own_steps``: the runner, not resolution, refuses a step budget over max_steps;
+    - ``continue_state(spec, O, info) -> info``: a second stage (``continue_from``): ``O`` holds
+      the first stage's final state (``O.load``) and ``info`` its info; sets up this stage's
+      boundaries (walls, rows) and returns the new info (with ``step0``, ``time0``).
     """
 
     name: str
@@ -57,6 +60,7 @@ class Family:
     check: Callable | None = None
     uses_packing: bool = True
     checks_own_steps: bool = False
+    continue_state: Callable | None = None
     doc: str = field(default="", compare=False)
 
 

@@ -1,11 +1,16 @@
 """Run one scene variant headless inside YADE (module mode: no network servers).
 
 Usage: python scenes/run_scene.py --spec SPEC.json --packing PACKING.npz --out RUN_DIR
-       [--threads N]
+       [--threads N] [--state FIRST_STAGE/snapshots/final_state.yade.gz]
 
 Exit codes: 0 reached the target step (or was already complete); 2 bad input; 3 diverged (a
 guard fired); 4 step or wall-time budget exceeded; 1 any other exception. On failure the partial
 outputs stay in RUN_DIR/work/ and RUN_DIR/FAILED.json names the cause.
+
+Two stages: a spec with ``continue_from`` starts from the first stage's final state
+(``--state RUN1/snapshots/final_state.yade.gz``, written by a run with ``run.save_state``):
+``O.load`` of it, the family's ``continue_state`` for the new boundaries, then this spec's
+controllers and hooks; steps and times of the run files count from the stage's start.
 
 Resume: checkpoints are written every ``run.checkpoint_every`` steps to RUN_DIR/work/checkpoints;
 a re-run loads the latest one instead of starting over. A run whose meta.json says ``completed``
@@ -164,7 +169,45 @@ def latest_checkpoint(ckdir: Path):
     return None, None
 
 
-def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
+STATE = "final_state"  # a first stage's final state: snapshots/final_state.yade.gz + .json
+
+
+def load_state(O, state_path: Path, spec: dict) -> dict:
+    """Load a first stage's final state (``O.load`` of ``final_state.yade.gz``: bodies, bonds
+    with their current forces and moments, contacts with their shear history, wall states,
+    engines, step, time) for the continued stage ``spec``; returns its sidecar. Refused when
+    the two stages' material or time step differ (they cannot change on a loaded scene)."""
+    from yade_scripts.timestep import scene_dt
+
+    side_path = Path(str(state_path).replace(".yade.gz", ".json"))
+    if not Path(state_path).exists() or not side_path.exists():
+        raise Refused(f"continue_from: no complete final state at {state_path} (the first "
+                      "stage needs run.save_state: true)")
+    side = json.loads(side_path.read_text())
+    first = side["spec"]
+    if first["material"] != spec["material"]:
+        raise Refused(f"continue_from: material differs from the first stage's "
+                      f"({first['scene']}/{first['variant']}): it cannot change on a loaded "
+                      "scene")
+    O.load(str(state_path))
+    dt = scene_dt(spec)
+    if abs(O.dt - dt) > 1e-12 * dt:
+        raise Refused(f"continue_from: dt {dt:g} differs from the first stage's {O.dt:g}")
+    return side
+
+
+def save_state(O, snap_dir: Path, spec: dict, info: dict, rec, step: int) -> None:
+    """The final state of a first stage, into its snapshots: ``O.save`` and a sidecar (spec,
+    info, the recorder's bond list with their states, ejected particles) written last."""
+    O.save(str(snap_dir / f"{STATE}.yade.gz"))
+    write_json(snap_dir / f"{STATE}.json", {
+        "step": step, "iter": int(O.iter), "time": float(O.time), "spec": spec,
+        "spec_hash": spec_hash(spec), "info": info, "bonds": rec.bonds.tolist(),
+        "active": rec.active.tolist(), "ejected": rec.ejected})
+
+
+def run(spec: dict, packing_path: Path, out: Path, threads: int,
+        state_path: Path | None = None) -> dict:
     from yade_scripts.yade_env import import_yade
 
     yade = import_yade(threads=threads, pypi_vtk=False)
@@ -188,14 +231,29 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
         shutil.rmtree(ckdir)
         ckdir.mkdir()
         ck = side = None
+    continued = None  # a second stage: the first stage's final-state sidecar
     if ck is not None:
         O.load(str(ck))
         info = side["info"]
-        resume_step = O.iter
+        resume_step = O.iter - int(info.get("step0", 0))
         print(f"[run] resuming from {ck.name} at step {resume_step}", flush=True)
     else:
-        packing = dict(np.load(packing_path)) if packing_path else {}
-        info = fam.build(spec, O, packing)
+        if spec.get("continue_from"):
+            if state_path is None:
+                raise Refused("continue_from: the run needs --state (the first stage's "
+                              f"snapshots/{STATE}.yade.gz)")
+            if fam.continue_state is None:
+                raise Refused(f"continue_from: family {fam.name} cannot continue a run")
+            continued = load_state(O, state_path, spec)
+            # the first stage's engines without its VTK writer (this stage adds its own)
+            O.engines = [e for e in O.engines if type(e).__name__ != "VTKRecorder"]
+            info = fam.continue_state(spec, O, continued["info"])
+            print(f"[run] continuing {continued['spec']['scene']}/"
+                  f"{continued['spec']['variant']} from its step {continued['step']} "
+                  f"(YADE step {O.iter})", flush=True)
+        else:
+            packing = dict(np.load(packing_path)) if packing_path else {}
+            info = fam.build(spec, O, packing)
         if r["vtk_every"]:
             from yade.wrapper import VTKRecorder
 
@@ -212,27 +270,31 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
     stepper = fam.stepper(spec, info, O) if fam.stepper else None
     if stepper is not None and ck is not None:
         stepper.load(ck.with_name(ck.name.replace(".yade.gz", ".npz")), O)
+    held = side or continued  # the bond list and its states: a checkpoint's or a first stage's
     rec = Recorder(O, out, {k: tuple(v) for k, v in info["walls"].items()}, info["particle_ids"],
                    np.array(info["tags"]),
-                   np.array(side["bonds"]).reshape(-1, 2) if side else None,
+                   np.array(held["bonds"]).reshape(-1, 2) if held else None,
                    rows=info.get("rows"))
-    if side:
-        rec.active[:] = np.array(side["active"], dtype=bool)
-        rec.ejected = {int(k): int(v) for k, v in side.get("ejected", {}).items()}
+    rec.time0 = float(info.get("time0", 0.0))
+    if held:
+        rec.active[:] = np.array(held["active"], dtype=bool)
+        rec.ejected = {int(k): int(v) for k, v in held.get("ejected", {}).items()}
         rec.rebind(O)
     rec.open(resume_step)
     # the step budget also bounds the wall time: refuse a run that cannot finish in time
     if target > r["max_steps"]:
         raise BudgetExceeded(f"run.steps = {target} exceeds run.max_steps = {r['max_steps']}")
 
-    prog = Progress(target, O.iter, r["progress_seconds"])
     loop = StepLoop(O, spec, info, ctrls, hooks, stepper, rec, target, check_guards)
+    prog = Progress(target, loop.stage_step, r["progress_seconds"])
     ck_every = r["checkpoint_every"]
-    if O.iter == 0:
+    if continued is not None:
+        loop.check_dt()  # the bonds exist: the time step is checked before the first step
+    if loop.stage_step == 0:
         rec.record(0)
         rec.snapshot(0)
     try:
-        while O.iter < target:
+        while loop.stage_step < target:
             step = loop.step()
             if ck_every and step % ck_every == 0 and step < target:
                 rec.flush()
@@ -263,13 +325,15 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
     finally:
         rec.flush()
         rec.close()
-    prog(O.iter, force=True)
-    if O.iter != target:
-        raise RuntimeError(f"stopped at step {O.iter}, target {target}")
+    prog(loop.stage_step, force=True)
+    if loop.stage_step != target:
+        raise RuntimeError(f"stopped at step {loop.stage_step}, target {target}")
+    if r.get("save_state"):
+        save_state(O, work / "snapshots", spec, info, rec, target)
     wall = time.time() - t_start
     return {
         "status": "completed",
-        "steps": int(O.iter),
+        "steps": int(loop.stage_step),
         "target_steps": target,
         "resumed_from": resume_step,
         "wall_s": wall,
@@ -289,6 +353,10 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int) -> dict:
         # particles thrown off the sample (guards): id -> step it was found outside the domain
         "ejected": {str(k): v for k, v in sorted(rec.ejected.items())},
         **(stepper.meta() if stepper is not None else {}),
+        **({"continued_from": {
+            "scene": continued["spec"]["scene"], "variant": continued["spec"]["variant"],
+            "spec_hash": continued["spec_hash"], "step": continued["step"],
+            "yade_step0": info["step0"], "time0": info["time0"]}} if continued else {}),
     }
 
 
@@ -296,6 +364,8 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--spec", required=True, type=Path)
     ap.add_argument("--packing", type=Path, default=None, help="omitted by packing-free scenes")
+    ap.add_argument("--state", type=Path, default=None,
+                    help="continue_from: the first stage's snapshots/final_state.yade.gz")
     ap.add_argument("--out", required=True, type=Path)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--probe", action="store_true",
@@ -353,7 +423,7 @@ def execute(a) -> int:
             "git_commit": git_commit(), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
     (out / "FAILED.json").unlink(missing_ok=True)
     try:
-        result = run(spec, a.packing, out, a.threads)
+        result = run(spec, a.packing, out, a.threads, getattr(a, "state", None))
     except Exception as exc:  # noqa: BLE001 - every failure is reported with its cause
         code = (3 if isinstance(exc, Diverged) or getattr(exc, "diverged", False)
                 else 4 if isinstance(exc, BudgetExceeded)

@@ -12,6 +12,13 @@ same object, so what they time and test is the runner itself. One step:
 5. the recorder's bond watch (every bond checked after every step);
 6. every ``run.record_every`` steps (and at the target): time series and the guards;
 7. every ``run.snapshot_every`` steps (and at the target): a snapshot.
+
+A continued stage (``continue_from``, :func:`scenes.run_scene.run`) starts from a first stage's
+final state loaded with ``O.load``: YADE's step counter goes on from the first stage's last step
+``info["step0"]``; everything here (controllers, hooks, recorder, snapshots, the target) sees
+the stage's own step ``O.iter - step0``, so the new loading ramps from its own step 0 and the
+run files count from 0 as a fresh run's do. The bonding step (1) is the first stage's: no
+bonding work is repeated.
 """
 
 from __future__ import annotations
@@ -42,13 +49,19 @@ class StepLoop:
         self.check_guards = check_guards
         self.in_step = 0.0  # seconds inside O.step() / the stepper (the rest is ours)
         self.critical_dt = None  # the critical step estimate, known after the bonding step
+        self.step0 = int(info.get("step0", 0))  # a continued stage: the first stage's last step
         rec.triggers = bool(r.get("event_triggers", True))
+
+    @property
+    def stage_step(self) -> int:
+        """Steps of this run so far (``O.iter`` minus a continued stage's ``step0``)."""
+        return self.O.iter - self.step0
 
     def advance(self) -> int:
         """Items 1-3 of the protocol (controllers, hooks, the step itself); returns the new
         step number. :meth:`step` is this plus the work after the step."""
         O = self.O
-        step = O.iter
+        step = O.iter - self.step0
         for c in self.ctrls:
             c.apply(O, step)
         for h in self.hooks:
@@ -56,13 +69,13 @@ class StepLoop:
         t = time.perf_counter()
         self.stepper.step() if self.stepper is not None else O.step()
         self.in_step += time.perf_counter() - t
-        return O.iter
+        return O.iter - self.step0
 
     def step(self) -> int:
         """Advance one step through the whole protocol; returns the new step number."""
         rec = self.rec
         step = self.advance()
-        if step == 1:
+        if step == 1 and not self.step0:
             self.after_bonding()
         rec.watch(step, self.ev_every)
         if step % self.rec_every == 0 or step == self.target:
@@ -76,11 +89,18 @@ class StepLoop:
         """After the bonding step: bonds get their constants, the recorder its bond list, and the
         time step is checked (bonds exist only now). Returns the critical step estimate."""
         from yade_scripts import bonds
-        from yade_scripts import timestep as tstep
 
         O = self.O
         bonds.finish_bonding(O, self.info.get("bond_constants"))
         self.rec.init_bonds()
+        return self.check_dt()
+
+    def check_dt(self) -> float:
+        """The time step against the critical estimate of the scene as it is (bonds made):
+        :class:`Refused` above it. Returns the estimate (also ``critical_dt``)."""
+        from yade_scripts import timestep as tstep
+
+        O = self.O
         try:
             crit = tstep.check_time_step(O, self.hooks)
         except ValueError as exc:

@@ -3,8 +3,8 @@
 pointing at an existing first stage); bad keys are refused before any run; tiny runs through
 the one runner: simple shear of the matrix (shear walls on their ramped targets, side walls
 parallel to the sheared sample, bonded rows moving with their walls, markers tilting with
-gamma), and a second stage continued from a first stage's final snapshot with exactly that
-snapshot's bonds."""
+gamma), and a second stage continuing a first stage's run from its saved final state, step for
+step as the first stage would have gone on with the new loading."""
 
 from __future__ import annotations
 
@@ -100,9 +100,38 @@ def test_ch8_bad_keys_refused():
         specs.validate_config(cfg)
 
 
-def run_tiny(spec, tmp_path, name, packing=None):
+def test_ch8_material_is_chapter_7s():
+    """The layer's (and matrix's) material of every ch. 8 scene is ch. 7's base material
+    (material_from), only the cohesion is the chapter's: a switch of ch. 7's bond model is
+    followed; a bad material_from or a first stage that saves no state is refused by name."""
+    ch7m = CFG["scenes"]["ch7_structure"]["base"]["material"]
+    for preset in specs.PRESETS:
+        for s in CH8:
+            for v in specs.scene_variants(CFG, s, preset):
+                m = specs.resolve(CFG, s, v, preset)["material"]
+                for k, val in ch7m.items():
+                    if k != "cohesion":
+                        assert m[k] == val, (s, v, preset, k)
+    cfg = copy.deepcopy(CFG)
+    cfg["scenes"]["ch7_structure"]["base"]["material"].update(
+        bond_model="esys_thesis", rolling_resistance="bonds_only")
+    specs.validate_config(cfg)
+    for s, v in (("ch8_layer", "d10.c0.005.s1"), ("ch8_two_stage", "s1"), ("ch8_jeffery", "R1")):
+        m = specs.resolve(cfg, s, v, "smoke")["material"]
+        assert m["bond_model"] == "esys_thesis" and m["rolling_resistance"] == "bonds_only"
+    bad = copy.deepcopy(CFG)
+    bad["scenes"]["ch8_layer"]["material_from"] = "ch7_nonexistent"
+    with pytest.raises(specs.ConfigError, match="ch8_layer.material_from"):
+        specs.validate_config(bad)
+    bad = copy.deepcopy(CFG)
+    bad["scenes"]["ch8_pure_stage"]["base"]["run"]["save_state"] = False
+    with pytest.raises(specs.ConfigError, match="run.save_state"):
+        specs.validate_config(bad)
+
+
+def run_tiny(spec, tmp_path, name, packing=None, state=None):
     p = spec["packing"]
-    if packing is None:
+    if packing is None and state is None:
         packing = tmp_path / f"{name}_p.npz"
         subprocess.run([PY, str(ROOT / "packing/make_packing.py"), "--width", str(p["width"]),
                         "--height", str(p["height"]), "--r-min", str(p["r_min"]), "--r-max",
@@ -111,8 +140,9 @@ def run_tiny(spec, tmp_path, name, packing=None):
     out = tmp_path / name
     out.mkdir()
     (out / "spec.json").write_text(json.dumps(spec))
+    src = ["--state", str(state)] if state is not None else ["--packing", str(packing)]
     r = subprocess.run([PY, str(ROOT / "scenes/run_scene.py"), "--spec", str(out / "spec.json"),
-                        "--packing", str(packing), "--out", str(out)], cwd=ROOT, env=run_env(),
+                        *src, "--out", str(out)], cwd=ROOT, env=run_env(),
                        capture_output=True, text=True, timeout=1200)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     return out, json.loads((out / "meta.json").read_text())
@@ -153,32 +183,82 @@ def test_ch8_simple_shear_walls_rows_and_markers(tmp_path):
     assert 0.3 * fin["expected_deg"] < fin["vertical_mean_deg"] < 1.2 * fin["expected_deg"]
 
 
-@pytest.mark.yade
-def test_ch8_second_stage_continues_from_the_final_snapshot(tmp_path):
-    """Stage 1 (pure shear of a weak layer) then stage 2 (simple shear) built from its final
-    snapshot: the same discs at the same places, exactly the still-active bonds re-made (no
-    spurious breaks at the start), the layer's tags kept, bonded rows taken at the new walls."""
+def _two_stage_specs():
+    """Smoke stage 1 (pure shear of a weak, unscaled layer: some bonds break) and its stage 2
+    (simple shear), with the same material (the runner refuses a material change)."""
     first = specs.resolve(CFG, "ch8_pure_stage", "s1", "smoke")
-    # a weak, unscaled layer so that stage 1 breaks some bonds; derived values re-made
-    first["material"].update(cohesion=0.002, layer_scale=1.0)
-    first["run"].update(snapshot_every=500)
-    ch8.derive(first)
-    first["run"]["steps"] = 1500
-    out1, meta1 = run_tiny(first, tmp_path, "stage1")
-    last = load_snapshots(out1)[-1]
-    assert last["step"] == meta1["steps"]
-    assert len(load_events(out1)) > 0 and len(last["bonds"]) > 20
     second = specs.resolve(CFG, "ch8_two_stage", "s1", "smoke")
-    second["run"].update(steps=300, snapshot_every=100)
-    state = out1 / "snapshots" / f"snap_{meta1['steps']:09d}.npz"
-    out2, meta2 = run_tiny(second, tmp_path, "stage2", packing=state)
+    for sp in (first, second):
+        sp["material"].update(cohesion=0.002, layer_scale=1.0)
+        sp["material"].pop("applied")
+        ch8.derive(sp)
+    first["run"].update(steps=1500, snapshot_every=500)
+    second["run"].update(steps=12, snapshot_every=1, record_every=1)
+    return first, second
+
+
+@pytest.mark.yade
+def test_ch8_second_stage_continues_the_first_stages_run(tmp_path):
+    """Stage 2 loads stage 1's final state (O.save/O.load) and swaps in its own loading: its
+    first steps equal, to round-off, stage 1 stepped on in memory with the new loading (no file
+    in between: tests/ch8_cases.py), so nothing of the state is lost (bond prestress, contact
+    history, velocities); its files count from 0; a bad state is refused with its cause."""
+    first, second = _two_stage_specs()
+    assert first["run"]["save_state"] and not second["run"]["save_state"]
+    out1, meta1 = run_tiny(first, tmp_path, "stage1")
+    st = out1 / "snapshots" / "final_state.yade.gz"
+    side = json.loads(st.with_name("final_state.json").read_text())
+    assert side["step"] == meta1["steps"] == 1500 and side["iter"] == 1500
+    last = load_snapshots(out1)[-1]
+    assert last["step"] == 1500 and len(load_events(out1)) > 0
+    out2, meta2 = run_tiny(second, tmp_path, "stage2", state=st)
+    assert meta2["steps"] == 12 and meta2["continued_from"]["yade_step0"] == 1500
     snaps = load_snapshots(out2)
+    assert [s["step"] for s in snaps] == list(range(13)) and snaps[0]["time"] == 0.0
+    # stage 2 starts exactly where stage 1 ended: same positions, velocities, layer, bonds
     s0 = snaps[0]
-    assert np.allclose(s0["pos"][:, :2], last["pos"][:, :2], atol=1e-12)
+    assert np.array_equal(s0["ids"], last["ids"])
+    rows = s0["tag"] == ch8.ROW_TAG  # the new stage's rows: at rest with their walls
+    assert np.array_equal(s0["pos"], last["pos"])
+    assert np.array_equal(s0["vel"][~rows], last["vel"][~rows]) and not s0["vel"][rows].any()
+    assert np.abs(last["vel"][~rows]).max() > 0
     assert np.array_equal(s0["tag"] == 1, last["tag"] == 1)
-    assert (s0["tag"] == ch8.ROW_TAG).sum() >= 4
-    made = {tuple(sorted(p)) for p in snaps[1]["bonds"].tolist()}
-    want = {tuple(sorted(p)) for p in last["bonds"].tolist()}
-    ev = load_events(out2)
-    assert made | {tuple(sorted(p)) for p in ev[["id1", "id2"]].to_numpy().tolist()} == want
-    assert (ev["step"] <= 1).sum() == 0  # nothing breaks at the (re)bonding step
+    assert rows.sum() >= 4 and (last["tag"] == ch8.ROW_TAG).sum() == 0
+    assert {tuple(p) for p in s0["bonds"].tolist()} == {tuple(p) for p in last["bonds"].tolist()}
+    ts = load_timeseries(out2)
+    assert ts["step"].iloc[0] == 0 and ts["time"].iloc[0] == 0.0
+    assert ts["n_bonds"].iloc[0] == len(last["bonds"])
+    # the reference: stage 1 stepped on in memory, then the new loading, no file in between
+    pk = tmp_path / "stage1_p.npz"
+    (tmp_path / "first.json").write_text(json.dumps(first))
+    (tmp_path / "second.json").write_text(json.dumps(second))
+    r = subprocess.run([PY, str(ROOT / "tests/ch8_cases.py"), "continued",
+                        str(tmp_path / "first.json"), str(tmp_path / "second.json"), str(pk),
+                        str(tmp_path / "ref.npz")], cwd=ROOT, env=run_env(),
+                       capture_output=True, text=True, timeout=1200)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    ref = np.load(tmp_path / "ref.npz")
+    assert int(ref["step0"]) == 1500 and int(ref["n_active"]) == len(last["bonds"])
+    # the bonds are prestressed at the switch (what re-making them at rest would lose)
+    assert ref["bond_fn"].max() > 0
+    for k in (1, 12):
+        dpos = np.abs(snaps[k]["pos"][:, :2] - ref["pos"][k - 1]).max()
+        dvel = np.abs(snaps[k]["vel"][:, :2] - ref["vel"][k - 1]).max()
+        vscale = np.abs(ref["vel"][k - 1]).max()
+        print(f"[continued] step {k}: max |dpos| {dpos:.3g}, max |dvel| {dvel:.3g} "
+              f"(max |vel| {vscale:.3g})")
+        assert dpos < 1e-9, (k, dpos)
+        assert dvel < 1e-6 * vscale, (k, dvel, vscale)
+    # the new loading ramps from the stage's own step 0 (t0 = 50: walls still at rest; with
+    # YADE's step 1500 the ramp would be over and the walls at full speed)
+    assert second["loading"]["t0"] > 12 and np.ptp(ts["top_shear_pos"]) == 0.0
+    # a state missing or for another material is refused (exit 2) naming the cause
+    bad = copy.deepcopy(second)
+    bad["material"]["tan_phi"] = 0.5
+    out3 = tmp_path / "stage2_bad"
+    out3.mkdir()
+    (out3 / "spec.json").write_text(json.dumps(bad))
+    r = subprocess.run([PY, str(ROOT / "scenes/run_scene.py"), "--spec", str(out3 / "spec.json"),
+                        "--state", str(st), "--out", str(out3)], cwd=ROOT, env=run_env(),
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 2 and "material differs" in (out3 / "FAILED.json").read_text()

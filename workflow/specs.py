@@ -4,6 +4,8 @@ spec resolution. Pure Python; used by the Snakefile, the rule scripts and the te
 resolved spec = base  <-  presets[preset]  <-  variants[variant]   (deep merge, right wins)
 plus ``scene``, ``variant``, ``preset``, ``family`` and the packing id. A scene may ``extend``
 another scene of the catalogue: its ``base`` and ``presets`` are deep-merged onto the other's.
+``material_from: <scene>`` puts that scene's base ``material`` block underneath this scene's
+base (e.g. chapter 8's layer material is chapter 7's: a change of ch. 7's bond model follows).
 
 Variants are written out (``variants``) or generated (``grids``): a grid is the product of its
 axes, each axis one spec key (or several keys moving together) with a list of values, and its
@@ -239,6 +241,9 @@ def validate_config(config: dict) -> None:
         for name, sc in config["scenes"].items():
             if "extends" in sc and sc["extends"] not in config["scenes"]:
                 msgs.append(f"scenes.{name}.extends = {sc['extends']!r}: no such scene")
+            if "material_from" in sc and sc["material_from"] not in config["scenes"]:
+                msgs.append(f"scenes.{name}.material_from = {sc['material_from']!r}: no such "
+                            "scene")
             for preset in PRESETS:
                 grid_only = {"scenes": {name: {**sc, "variants": {
                     v: o for v, o in scene_variants(config, name, preset).items()
@@ -252,7 +257,26 @@ def validate_config(config: dict) -> None:
         for preset in PRESETS:
             preset_variants(config, name, preset)
             for variant in scene_variants(config, name, preset):
-                resolve(config, name, variant, preset)
+                _check_continue_from(config, resolve(config, name, variant, preset))
+
+
+def _check_continue_from(config: dict, spec: dict) -> None:
+    """A second stage's first stage exists at the same preset and saves its final state."""
+    cf = spec.get("continue_from")
+    if not cf:
+        return
+    where = f"scenes.{spec['scene']} (variant {spec['variant']}, preset {spec['preset']})"
+    if cf.get("scene") not in config["scenes"] or cf.get("variant") not in scene_variants(
+            config, cf["scene"], spec["preset"]):
+        raise ConfigError(f"{where}: continue_from = {cf}: no such run at preset "
+                          f"{spec['preset']}")
+    first = resolve(config, cf["scene"], cf["variant"], spec["preset"])
+    if not first["run"].get("save_state"):
+        raise ConfigError(f"{where}: continue_from = {cf}: the first stage needs "
+                          "run.save_state: true (its final state is what this run continues)")
+    if first.get("continue_from"):
+        raise ConfigError(f"{where}: continue_from = {cf}: the first stage is itself a "
+                          "continued run (one level only)")
 
 
 # ---------------------------------------------------------------- resolution
@@ -273,13 +297,26 @@ def scene_definition(config: dict, scene: str, _chain=()) -> dict:
     if scene in _chain:
         raise ConfigError(f"scenes.{scene}.extends: cycle {' -> '.join(_chain + (scene,))}")
     if "extends" not in sc:
-        return {"family": sc["family"], "base": sc["base"], "presets": sc.get("presets", {})}
-    parent = scene_definition(config, sc["extends"], _chain + (scene,))
-    return {"family": sc.get("family", parent["family"]),
-            "base": deep_merge(parent["base"], sc.get("base", {})),
-            "presets": {p: deep_merge(parent["presets"].get(p, {}),
-                                      sc.get("presets", {}).get(p, {}))
-                        for p in set(parent["presets"]) | set(sc.get("presets", {}))}}
+        out = {"family": sc["family"], "base": sc["base"], "presets": sc.get("presets", {})}
+    else:
+        parent = scene_definition(config, sc["extends"], _chain + (scene,))
+        out = {"family": sc.get("family", parent["family"]),
+               "base": deep_merge(parent["base"], sc.get("base", {})),
+               "presets": {p: deep_merge(parent["presets"].get(p, {}),
+                                         sc.get("presets", {}).get(p, {}))
+                           for p in set(parent["presets"]) | set(sc.get("presets", {}))}}
+    src = sc.get("material_from")
+    if src is not None:
+        # another scene's base material block underneath this scene's (its keys, and those of
+        # the scenes it extends, win): one material for two chapters, not a copy
+        if src not in config["scenes"]:
+            raise ConfigError(f"scenes.{scene}.material_from = {src!r}: no such scene")
+        if src in _chain + (scene,):
+            raise ConfigError(f"scenes.{scene}.material_from: cycle "
+                              f"{' -> '.join(_chain + (scene, src))}")
+        mat = scene_definition(config, src, _chain + (scene,))["base"].get("material", {})
+        out["base"] = deep_merge({"material": mat}, out["base"])
+    return out
 
 
 def packing_id(p: dict, seed: int) -> str:

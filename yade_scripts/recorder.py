@@ -100,6 +100,9 @@ class Recorder:
         self.n_deferred, self._pending, self._tokens = 0, False, self.SHEAR_BURST
         self.triggers = True  # per-step break triggers (run.event_triggers)
         self.ejected: dict[int, int] = {}  # particle id -> step found thrown off (guards)
+        # a continued stage (scenes/runner.py): model time at its start (recorded times count
+        # from it, as steps do)
+        self.time0 = 0.0
         # raw memory reads of the bond states (exact per-step scan); None -> the API path
         self.use_raw, self._raw, self.raw_reason, self.n_verified = True, None, "not bound", 0
         # ESyS failure check (bonds.esys_check_on): bonds it broke (YADE's own breaks aside)
@@ -463,7 +466,7 @@ class Recorder:
         from yade import utils
 
         O = self.O
-        row = {"step": step, "time": O.time}
+        row = {"step": step, "time": O.time - self.time0}
         for name, (bid, axis, face, *flags) in self.walls.items():
             row[f"{name}_pos"] = O.bodies[bid].state.pos[axis] + face
             f = O.forces.f(bid)[axis]
@@ -497,7 +500,7 @@ class Recorder:
         np.savez_compressed(
             path,
             step=step,
-            time=self.O.time,
+            time=self.O.time - self.time0,
             ids=np.array(self.ids),
             pos=st[:, 0:3],
             radius=self.radius,

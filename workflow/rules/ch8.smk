@@ -1,8 +1,8 @@
 # Issue 13 (thesis ch. 8): boudinage under simple and sub-simple shear, DEM only.
 # Runs are the `simulate` rule's (scenes ch8_*, variants of the preset), except the second
-# stages of the two-stage runs (`continue_from`): `ch8_simulate_continued` starts them from the
-# first stage's final snapshot, a declared input (so the first stage is a dependency). Per-run
-# analysis tables in results/tables/ch8/<scene>/<variant>/, chapter tables, claims and figures
+# stages of the two-stage runs (`continue_from`): `ch8_simulate_continued` continues the first
+# stage's run from its final state (O.save), a declared input (the first stage is a
+# dependency). Per-run analysis tables in results/tables/ch8/<scene>/<variant>/, chapter tables, claims and figures
 # fig_8_NN.png. Input paths: workflow/scripts/ch8/inputs.py; run_inputs: workflow/runs.py.
 
 from workflow.scripts.ch8.inputs import KIND as CH8_KIND, Ch8Inputs  # noqa: E402
@@ -35,8 +35,9 @@ if CH8_CONTINUED:
     ruleorder: ch8_simulate_continued > simulate
 
     rule ch8_simulate_continued:
-        # a second stage: the first stage's final snapshot (snap_<its steps>.npz) is the
-        # packing: discs, velocities, tags and the still-active bonds (scenes/ch8.py)
+        # a second stage: the runner loads the first stage's final state (O.save at its last
+        # step: snapshots/final_state.yade.gz) and continues it with this stage's loading
+        # (scenes/run_scene.py, scenes/ch8.py continue_boudinage_shear)
         input:
             spec=PATHS.run_path("spec.json"),
             state=lambda wc: f"{CH8.first_stage(wc)}/snapshots",
@@ -51,9 +52,7 @@ if CH8_CONTINUED:
         params:
             out=lambda wc, output: str(Path(output.meta).parent),
             py=PY,
-            state=lambda wc, input: (
-                f"{input.state}/snap_{CH8.first_stage_steps(wc):09d}.npz"
-            ),
+            state=lambda wc, input: f"{input.state}/final_state.yade.gz",
         log:
             PATHS.run_path("run.log"),
         benchmark:
@@ -64,7 +63,7 @@ if CH8_CONTINUED:
             runtime=1440,
         shell:
             "OMP_NUM_THREADS={threads} {params.py} -m scenes.run_scene --spec {input.spec}"
-            " --packing {params.state} --out {params.out} --threads {threads} >> {log} 2>&1"
+            " --state {params.state} --out {params.out} --threads {threads} >> {log} 2>&1"
 
 
 rule ch8_run_analysis:

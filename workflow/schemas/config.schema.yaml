@@ -42,6 +42,10 @@ $defs:
       extends:
         description: another scene whose base and presets this scene's are merged onto
         type: string
+      material_from:
+        description: another scene whose base `material` block lies under this scene's base
+          material (this scene's keys and those of the scenes it extends win)
+        type: string
       figure: {type: string, pattern: "^[A-Za-z0-9_]+$"}
       probe:
         description: a stability probe (rule probe), whose runs' failures are outcomes
@@ -281,6 +285,7 @@ $defs:
           vtk_every: {$ref: "#/$defs/step"}
           checkpoint_every: {$ref: "#/$defs/step"}
           keep_checkpoints: {type: integer, minimum: 1}
+          save_state: {type: boolean, description: "write the final state (O.save) into snapshots/final_state.yade.gz for a second stage (continue_from)"}
           progress_seconds: {$ref: "#/$defs/positive"}
           max_steps: {type: integer, minimum: 1}
           max_wall_s: {$ref: "#/$defs/positive"}

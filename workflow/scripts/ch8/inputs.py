@@ -39,11 +39,6 @@ class Ch8Inputs:
         cf = self.runs[(wc.scene, wc.variant)]["continue_from"]
         return f"{self.root}/{cf['scene']}/{cf['variant']}"
 
-    def first_stage_steps(self, wc) -> int:
-        """The first stage's last step (its final snapshot is snap_<steps>.npz)."""
-        cf = self.runs[(wc.scene, wc.variant)]["continue_from"]
-        return self.runs[(cf["scene"], cf["variant"])]["run"]["steps"]
-
     def plot_runs(self, n: str, scenes) -> list[tuple[str, str]]:
         """Runs of a line plot: 17, 18 every seed (mean +/- std per point); 24-26 seed 1 (24:
         the strain-rate series and ch8_layer's dip-15 c = 0.005 run)."""
