@@ -75,3 +75,19 @@ def test_slurm_profile_resolves_default_workflow(tmp_path):
     assert r.returncode == 0, r.stderr[-3000:]
     out = r.stdout + r.stderr
     assert "simulate" in out and "figure_stress_strain" in out and "all" in out
+
+
+def test_ch8_chain_plans_the_two_stage_dependency(tmp_path):
+    """`ch8` at smoke (not in `all`: docs/results/ch8.md): the DAG holds every chapter table and
+    the second stage's run continues the first stage's (its simulate job is a dependency)."""
+    r = snakemake("-n", "-p", "--cores", "1", "--config", "preset=smoke", "--directory",
+                  str(tmp_path), "ch8")
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out[-3000:]
+    for t in ("results/claims/ch8.csv", "results/tables/jeffery_8.csv",
+              "results/tables/ch8_cost.csv", "results/figures/fig_8_06.png"):
+        assert t in out
+    assert "rule ch8_simulate_continued" in out
+    assert ("--state results/runs/smoke/ch8_pure_stage/s1/snapshots/final_state.yade.gz"
+            in out)
+    assert "results/runs/smoke/ch8_pure_stage/s1/meta.json" in out
