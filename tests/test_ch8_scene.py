@@ -183,13 +183,15 @@ def test_ch8_simple_shear_walls_rows_and_markers(tmp_path):
     assert 0.3 * fin["expected_deg"] < fin["vertical_mean_deg"] < 1.2 * fin["expected_deg"]
 
 
-def _two_stage_specs():
+def _two_stage_specs(bond_model="brittle_beam"):
     """Smoke stage 1 (pure shear of a weak, unscaled layer: some bonds break) and its stage 2
     (simple shear), with the same material (the runner refuses a material change)."""
     first = specs.resolve(CFG, "ch8_pure_stage", "s1", "smoke")
     second = specs.resolve(CFG, "ch8_two_stage", "s1", "smoke")
+    extra = ({"bond_model": "esys_thesis", "rolling_resistance": "bonds_only"}
+             if bond_model == "esys_thesis" else {"bond_model": bond_model})
     for sp in (first, second):
-        sp["material"].update(cohesion=0.002, layer_scale=1.0)
+        sp["material"].update(cohesion=0.002, layer_scale=1.0, **extra)
         sp["material"].pop("applied")
         ch8.derive(sp)
     first["run"].update(steps=1500, snapshot_every=500)
@@ -198,12 +200,13 @@ def _two_stage_specs():
 
 
 @pytest.mark.yade
-def test_ch8_second_stage_continues_the_first_stages_run(tmp_path):
+@pytest.mark.parametrize("bond_model", ["brittle_beam", "esys_thesis"])
+def test_ch8_second_stage_continues_the_first_stages_run(tmp_path, bond_model):
     """Stage 2 loads stage 1's final state (O.save/O.load) and swaps in its own loading: its
     first steps equal, to round-off, stage 1 stepped on in memory with the new loading (no file
     in between: tests/ch8_cases.py), so nothing of the state is lost (bond prestress, contact
     history, velocities); its files count from 0; a bad state is refused with its cause."""
-    first, second = _two_stage_specs()
+    first, second = _two_stage_specs(bond_model)
     assert first["run"]["save_state"] and not second["run"]["save_state"]
     out1, meta1 = run_tiny(first, tmp_path, "stage1")
     st = out1 / "snapshots" / "final_state.yade.gz"
