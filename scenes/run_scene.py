@@ -248,6 +248,11 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int,
             # the first stage's engines without its VTK writer (this stage adds its own)
             O.engines = [e for e in O.engines if type(e).__name__ != "VTKRecorder"]
             info = fam.continue_state(spec, O, continued["info"])
+            # kept in the info (checkpoints): a resumed second stage still names its first
+            info["continued_from"] = {
+                "scene": continued["spec"]["scene"], "variant": continued["spec"]["variant"],
+                "spec_hash": continued["spec_hash"], "step": continued["step"],
+                "yade_step0": info["step0"], "time0": info["time0"]}
             print(f"[run] continuing {continued['spec']['scene']}/"
                   f"{continued['spec']['variant']} from its step {continued['step']} "
                   f"(YADE step {O.iter})", flush=True)
@@ -353,10 +358,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int,
         # particles thrown off the sample (guards): id -> step it was found outside the domain
         "ejected": {str(k): v for k, v in sorted(rec.ejected.items())},
         **(stepper.meta() if stepper is not None else {}),
-        **({"continued_from": {
-            "scene": continued["spec"]["scene"], "variant": continued["spec"]["variant"],
-            "spec_hash": continued["spec_hash"], "step": continued["step"],
-            "yade_step0": info["step0"], "time0": info["time0"]}} if continued else {}),
+        **({"continued_from": info["continued_from"]} if info.get("continued_from") else {}),
     }
 
 
