@@ -42,6 +42,10 @@ $defs:
       extends:
         description: another scene whose base and presets this scene's are merged onto
         type: string
+      material_from:
+        description: another scene whose base `material` block lies under this scene's base
+          material (this scene's keys and those of the scenes it extends win)
+        type: string
       figure: {type: string, pattern: "^[A-Za-z0-9_]+$"}
       probe:
         description: a stability probe (rule probe), whose runs' failures are outcomes
@@ -229,6 +233,10 @@ $defs:
                          description: "ch. 7 elastic matrix Young's modulus (default young)"}
           damping: {$ref: "#/$defs/nonneg",
                     description: "ch. 7 elastic: translational viscous damping (1/time)"}
+          layer_density: {$ref: "#/$defs/positive",
+                          description: "ch. 8: density of the bonded (layer / block) discs"}
+          layer_scale: {type: number, minimum: 1,
+                        description: "ch. 8: the layer's E, C and density x S"}
       loading:
         type: object
         additionalProperties: false
@@ -252,9 +260,9 @@ $defs:
           shear_rate: {$ref: "#/$defs/positive",
                        description: "ch. 8: engineering shear-strain rate (1 / model time)"}
           shear_velocity: {$ref: "#/$defs/positive",
-                           description: "ch. 8: the thesis's wall speed (each wall), with length_scale"}
-          length_scale: {$ref: "#/$defs/positive",
-                         description: "ch. 8: model height / the thesis's (for shear_velocity)"}
+                           description: "ch. 8: the thesis's wall speed (each wall), with reference_height"}
+          reference_height: {$ref: "#/$defs/positive",
+                             description: "ch. 8: the thesis model's height shear_velocity refers to"}
           speedup: {type: number, minimum: 1, description: "ch. 8: rates x F, duration / F"}
           final_shear_strain: {type: number, exclusiveMinimum: 0, maximum: 10,
                                description: "ch. 8: run.steps follows from it"}
@@ -277,6 +285,7 @@ $defs:
           vtk_every: {$ref: "#/$defs/step"}
           checkpoint_every: {$ref: "#/$defs/step"}
           keep_checkpoints: {type: integer, minimum: 1}
+          save_state: {type: boolean, description: "write the final state (O.save) into snapshots/final_state.yade.gz for a second stage (continue_from)"}
           progress_seconds: {$ref: "#/$defs/positive"}
           max_steps: {type: integer, minimum: 1}
           max_wall_s: {$ref: "#/$defs/positive"}
