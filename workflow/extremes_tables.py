@@ -58,6 +58,13 @@ COVERED_BY = {
         "the layer in its viscous matrix (matrix viscosity, confining force) at the extremes "
         "(no probe yet)",
     ),
+    "boudinage_shear": (
+        "results/benchmarks/dem_extremes.csv",
+        "the layer's material (ch. 7's, material_from) at extreme cohesion, the critical-step "
+        "check and refusal",
+        "the sheared matrix and layer (shear rate, sub-simple confinement, the two-stage "
+        "switch) at the extremes (no probe yet)",
+    ),
 }
 
 
