@@ -39,7 +39,7 @@ from analysis.fractures import (
     mean_angle,
 )
 from analysis.mohr import stresses_from_timeseries
-from analysis.rotation import end_block_excess, fixed_set_rotation_series, sign_consistency
+from analysis.rotation import end_block_excess, final_block_rotations
 from analysis.strain import wall_extension
 from analysis.structure import classify_structure
 
@@ -75,13 +75,7 @@ def run_summary(spec: dict, ts: pd.DataFrame, events: pd.DataFrame, snapshots: l
     lab, _ = find_blocks(last["ids"], pos, rad, last["tag"], last["bonds"], LAYER_TAG,
                          layer_angle_deg=angle, min_size=min_size)
     sets = [ids[lab == k] for k in range(len(blocks))]
-    rot = (fixed_set_rotation_series(snapshots, sets, angle, method="rigid") if sets
-           else pd.DataFrame(columns=["step", "block", "n", "rotation_deg"]))
-    final_rot = rot[rot["step"] == rot["step"].max()] if len(rot) else rot
-    r_final = final_rot["rotation_deg"].to_numpy(float) if len(rot) else np.array([])
-    sizes = final_rot["n"].to_numpy(float) if len(rot) else np.array([])
-    cons = sign_consistency(r_final, sizes, tol=rot_tol) if len(r_final) else {
-        "fraction": np.nan, "mean_sign": np.nan, "majority_sign": 0, "n": 0}
+    rot, r_final, sizes, cons = final_block_rotations(snapshots, sets, angle, rot_tol)
     # structure
     st, th = thickness_profile(pos[layer], rad[layer], angle, spacing=0.5,
                                margin=2.0 * float(rad.max()))
@@ -98,7 +92,7 @@ def run_summary(spec: dict, ts: pd.DataFrame, events: pd.DataFrame, snapshots: l
         np.zeros(len(ts)))
     ff = first_fracture_strain(ext, n_layer_broken, threshold=first_fracture_bonds)
     cross = crossing_traces(traces, thick0) if len(traces) else traces
-    order = final_rot.sort_values("block") if len(r_final) else final_rot
+    order = rot[rot["step"] == rot["step"].max()].sort_values("block") if len(r_final) else rot
     end_excess = (end_block_excess(order["rotation_deg"], order["n"]) if len(r_final)
                   else float("nan"))
     s = stresses_from_timeseries(ts)

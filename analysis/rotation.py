@@ -198,6 +198,20 @@ def sign_consistency(rotations, sizes=None, tol: float = 0.0) -> dict:
     }
 
 
+def final_block_rotations(snapshots: list, sets: list, layer_angle_deg: float,
+                          tol: float = 0.0) -> tuple[pd.DataFrame, np.ndarray, np.ndarray, dict]:
+    """The rigid rotation series of fixed particle sets (e.g. the final blocks, followed back
+    through every snapshot, :func:`fixed_set_rotation_series`) and, at its last step, each
+    set's rotation (deg, clockwise positive), its size (particles) and their
+    :func:`sign_consistency` (``tol``). Empty series and NaN consistency without sets."""
+    rot = (fixed_set_rotation_series(snapshots, sets, layer_angle_deg, method="rigid") if sets
+           else pd.DataFrame(columns=["step", "block", "n", "rotation_deg"]))
+    final = rot[rot["step"] == rot["step"].max()] if len(rot) else rot
+    r_final = final["rotation_deg"].to_numpy(float) if len(rot) else np.array([])
+    sizes = final["n"].to_numpy(float) if len(rot) else np.array([])
+    return rot, r_final, sizes, sign_consistency(r_final, sizes, tol=tol)
+
+
 def end_block_excess(rotation_deg, sizes) -> float:
     """Fig 7-22 boundary effect: mean |rotation| of the first and last block along the layer
     minus the size-weighted mean |rotation| of the inner blocks (degrees; inputs ordered along

@@ -37,7 +37,7 @@ import pandas as pd
 from analysis.blocks import find_blocks, neck_thickness, separations, thickness_profile
 from analysis.fractures import broken_count_at, fracture_traces, layer_events, mean_angle
 from analysis.geometry import extent_along, unit
-from analysis.rotation import fixed_set_rotation_series, sign_consistency
+from analysis.rotation import final_block_rotations
 from analysis.strain import departure_factor, lambda_layer, total_separation
 from analysis.structure import classify_structure
 
@@ -179,13 +179,7 @@ def run_summary(spec: dict, ts: pd.DataFrame, events: pd.DataFrame, snapshots: l
              if len(blocks) > 1 else np.array([]))
     ids = np.asarray(last["ids"])
     sets = [ids[lab == k] for k in range(len(blocks))]
-    rot = (fixed_set_rotation_series(snapshots, sets, layer_angle_deg, method="rigid") if sets
-           else pd.DataFrame(columns=["step", "block", "n", "rotation_deg"]))
-    final_rot = rot[rot["step"] == rot["step"].max()] if len(rot) else rot
-    r_final = final_rot["rotation_deg"].to_numpy(float) if len(rot) else np.array([])
-    sizes = final_rot["n"].to_numpy(float) if len(rot) else np.array([])
-    cons = (sign_consistency(r_final, sizes, tol=rot_tol) if len(r_final) else
-            {"fraction": np.nan, "mean_sign": np.nan, "majority_sign": 0, "n": 0})
+    rot, r_final, sizes, cons = final_block_rotations(snapshots, sets, layer_angle_deg, rot_tol)
     ev = layer_events(events, last["ids"], last["tag"], LAYER_TAG)
     if len(ev):
         _, traces = fracture_traces(ev, float(rad[layer].mean()), layer_angle_deg=now,

@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from analysis.claims import mean_sd, resolved_sign, resolved_step
 from workflow import specs
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
@@ -162,29 +163,17 @@ pd.concat([cost, pd.DataFrame([tot])]).to_csv(sm.output.cost, index=False)
 
 
 # ---- claims ----
-def ms(x):
-    x = np.asarray(x, float)
-    x = x[np.isfinite(x)]
-    if not len(x):
-        return "nan"
-    return f"{x.mean():.3g} +/- {x.std(ddof=1) if len(x) > 1 else 0:.2g} (n={len(x)})"
-
-
-def se(x):
-    x = np.asarray(x, float)
-    x = x[np.isfinite(x)]
-    return x.std(ddof=1) / np.sqrt(len(x)) if len(x) > 1 else np.nan
+ms = mean_sd
 
 
 def compared(a, b):
-    """``(difference of means b - a, resolved)``: resolved when |diff| > 2 combined standard
-    errors of the seed scatter (False with fewer than 2 runs on a side)."""
-    a = np.asarray(a, float)[np.isfinite(np.asarray(a, float))]
-    b = np.asarray(b, float)[np.isfinite(np.asarray(b, float))]
-    if len(a) < 2 or len(b) < 2:
-        return (float(b.mean() - a.mean()) if len(a) and len(b) else np.nan), False
-    d = float(b.mean() - a.mean())
-    return d, abs(d) > 2.0 * float(np.hypot(se(a), se(b)))
+    """``(difference of means b - a, resolved)``: resolved beyond 2 combined standard errors of
+    the seed scatter (analysis.claims.resolved_step; never with one run on a side)."""
+    return resolved_step(a, b)
+
+
+def unresolved(res) -> str:
+    return "" if res else " (not resolved)"
 
 
 claims = []
@@ -234,17 +223,18 @@ if len(l5):
           "lower dip: blocks rotate both ways; higher dip: consistently one way",
           "size-weighted fraction of blocks rotating with the majority sign, c = 0.005, 3 seeds",
           "; ".join(f"dip {k:g}: {ms(x)}" for k, x in g["rotation_sign_fraction"])
-          + f"; highest - lowest dip {d:+.3g}" + ("" if res else " (not resolved)"),
+          + f"; highest - lowest dip {d:+.3g}" + unresolved(res),
           "higher at the highest dip (> 2 SE)", res and d > 0)
+    sg = resolved_sign(hi["rotation_mean_sign"], negative=False)
     claim("C8-rotation-against-dip", "8.5.1, Fig 8-16 (7.3.4)",
           "at higher dip the blocks rotate against the dip direction (clockwise here: the "
           "layer dips to the left)", f"size-weighted mean sign at dip {hi['dip'].max():g}",
-          ms(hi["rotation_mean_sign"]), "> 0", float(np.nanmean(hi["rotation_mean_sign"])) > 0)
+          ms(hi["rotation_mean_sign"]) + f" ({sg[1]})", "> 0 (> 2 SE)", sg[0])
     d, res = compared(lo["total_separation"], hi["total_separation"])
     claim("C8-separation-dip", "8.5.1, Fig 8-17", "total separation grows with the dip",
           "total positive gap between neighbouring final blocks, c = 0.005, 3 seeds",
           "; ".join(f"dip {k:g}: {ms(x)}" for k, x in g["total_separation"])
-          + f"; highest - lowest dip {d:+.3g}" + ("" if res else " (not resolved)"),
+          + f"; highest - lowest dip {d:+.3g}" + unresolved(res),
           "larger at the highest dip (> 2 SE)", res and d > 0)
     d, res = compared(lo["block_length_mean"], hi["block_length_mean"])
     claim("C8-block-length-dip", "8.5.1, Fig 8-18", "block length does not depend on the dip",
@@ -277,13 +267,13 @@ if len(d15):
     claim("C8-separation-cohesion", "8.5.1, Fig 8-17", "separation grows with the cohesion",
           "total separation, dip 15, c = 0.003 vs 0.01, 3 seeds",
           f"c=0.003: {ms(lo['total_separation'])}; c=0.01: {ms(hi['total_separation'])}; "
-          f"diff {d:+.3g}" + ("" if res else " (not resolved)"), "larger at c = 0.01 (> 2 SE)",
+          f"diff {d:+.3g}" + unresolved(res), "larger at c = 0.01 (> 2 SE)",
           res and d > 0)
     d, res = compared(lo["block_length_mean"], hi["block_length_mean"])
     claim("C8-block-length-cohesion", "8.5.1, Fig 8-18", "block length grows with the cohesion",
           "mean final block length, dip 15, c = 0.003 vs 0.01, 3 seeds",
           f"c=0.003: {ms(lo['block_length_mean'])}; c=0.01: {ms(hi['block_length_mean'])}; "
-          f"diff {d:+.3g}" + ("" if res else " (not resolved)"), "longer at c = 0.01 (> 2 SE)",
+          f"diff {d:+.3g}" + unresolved(res), "longer at c = 0.01 (> 2 SE)",
           res and d > 0)
     for c, t in ((0.003, "pinch-and-swell"), (0.005, "drawn"), (0.01, "torn")):
         r = d15[np.isclose(d15["cohesion"], c)]
@@ -303,7 +293,7 @@ if len(rt):
           "above a shear strain rate of ~4.7e-6 per step bonds break diffusely (more bonds lost)",
           "fraction of the layer's bonds broken at the end, v <= 0.01 vs v >= 0.02, 3 seeds",
           "; ".join(f"v={k:g}: {ms(x)}" for k, x in g["broken_fraction"])
-          + f"; diff {d:+.3g}" + ("" if res else " (not resolved)"),
+          + f"; diff {d:+.3g}" + unresolved(res),
           "larger at v >= 0.02 (> 2 SE)", res and d > 0)
     boud = {v: float((x["n_blocks"] >= 2).mean()) for v, x in g}
     claim("C8-rate-boudins-slow", "8.5.1, Fig 8-20",
@@ -375,6 +365,6 @@ if len(st["ch8_one_stage"]) and len(st["ch8_two_stage"]):
           "simple) 1.0 +/- 0.7 deg", "size-weighted mean |rotation| of the final blocks per run "
           "(two-stage: during stage 2), 3 seeds; final states (the thesis: at normal strain "
           "30 % / shear 40 %)", f"one stage {ms(b)}; two stages {ms(a)}; diff {d:+.3g}"
-          + ("" if res else " (not resolved)"), "one stage > two stages (> 2 SE)", res and d > 0)
+          + unresolved(res), "one stage > two stages (> 2 SE)", res and d > 0)
 pd.DataFrame(claims, columns=["claim_id", "thesis_ref", "statement", "metric", "measured",
                               "expected", "pass"]).to_csv(sm.output.claims, index=False)
