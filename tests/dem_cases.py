@@ -422,8 +422,8 @@ def case_raw_fallback():
     bad, api = recs
     bound = bad.raw_reason
     og, op, oc = bad._raw.offsets
-    phys0 = raw_bonds._bytes(raw_bonds.address(bad._phys[0]), 256)
-    wrong = int(next(k for k in range(8, 256) if phys0[k] != 0 and k != oc))
+    phys0 = raw_bonds._read_into(raw_bonds.address(bad._phys[0]), raw_bonds._snapshots(1, 248)[0])
+    wrong = int(next(k for k in range(8, 248) if phys0[k] != 0 and k != oc))
     bad._raw.offsets = (og, op, wrong)
     steps = int(sys.argv[2]) if len(sys.argv) > 2 else 8000
     first = O.iter + 1  # the first step watched

@@ -297,8 +297,39 @@ def _words(addr: int, nbytes: int) -> np.ndarray:
     return np.frombuffer(ctypes.string_at(addr, nbytes), np.uint64)
 
 
-def _bytes(addr: int, nbytes: int) -> np.ndarray:
-    return np.frombuffer(ctypes.string_at(addr, nbytes), np.uint8).copy()
+def _extent(addr: int, window: int) -> int:
+    """Bytes of the heap block at ``addr`` that a probe may compare (``window`` at most): YADE
+    allocates its objects with plain ``new``, so glibc's ``malloc_usable_size`` bounds the
+    object (CohFrictPhys: 248 of the 512-byte window). The bytes past the block belong to its
+    heap neighbour, which changes whenever something is allocated or freed there (seen on CI:
+    "cohesionBroken not restored" from bytes 256-340 of the window). Off glibc, or when the
+    answer is not a plausible block size, the whole window (a probe that then sees its
+    neighbour change fails, and the recorder takes the API path). Called only from the probe,
+    which runs in a forked child (:func:`_in_child`)."""
+    if platform.libc_ver()[0] != "glibc":
+        return window
+    libc = ctypes.CDLL(None)
+    fn = libc.malloc_usable_size
+    fn.restype, fn.argtypes = ctypes.c_size_t, [ctypes.c_void_p]
+    n = int(fn(ctypes.c_void_p(addr)))
+    return n if 64 <= n <= window and n % 8 == 0 else window
+
+
+def _snapshots(n: int, nbytes: int) -> list[tuple[np.ndarray, int]]:
+    """``n`` byte buffers (with their data addresses) allocated before a probe reads memory:
+    a probe's window reaches past the object into the heap, and a read that allocates
+    (``string_at``, a copy) can land its own buffer right there and change what the next
+    read sees (seen once on CI: "cohesionBroken not restored")."""
+    bufs = [np.zeros(nbytes, np.uint8) for _ in range(n)]
+    return [(b, b.ctypes.data) for b in bufs]
+
+
+def _read_into(addr: int, snap: tuple[np.ndarray, int]) -> np.ndarray:
+    """Copy ``len(buffer)`` bytes at ``addr`` into a buffer of :func:`_snapshots` (no
+    allocation)."""
+    buf, ptr = snap
+    ctypes.memmove(ptr, addr, buf.nbytes)
+    return buf
 
 
 class RawBondReader:
@@ -367,7 +398,8 @@ def _interaction_offsets(inters) -> tuple[int, int]:
     then fell back to the API path until the offsets were intersected.)"""
     geom = phys = None
     for inter in inters:
-        words = _words(address(inter), _SCAN_INTERACTION)
+        a = address(inter)
+        words = _words(a, _extent(a, _SCAN_INTERACTION))
         g = set(np.flatnonzero(words == np.uint64(address(inter.geom))).tolist())
         p = set(np.flatnonzero(words == np.uint64(address(inter.phys))).tolist())
         geom, phys = (g, p) if geom is None else (geom & g, phys & p)
@@ -383,18 +415,37 @@ def _cohesion_offset(phys) -> int:
     if phys.cohesionBroken:
         raise ValueError("the probe bond is already broken")
     a = address(phys)
-    before = _bytes(a, _SCAN_PHYS)
+    s_before, s_after, s_restored = _snapshots(3, _extent(a, _SCAN_PHYS))
+    before = _read_into(a, s_before)
     phys.cohesionBroken = True
     try:
-        after = _bytes(a, _SCAN_PHYS)
+        after = _read_into(a, s_after)
     finally:
         phys.cohesionBroken = False
+    restored = _read_into(a, s_restored)
     diff = np.flatnonzero(before != after)
     if len(diff) != 1 or before[diff[0]] != 0 or after[diff[0]] != 1:
         raise ValueError(f"cohesionBroken toggle changed {len(diff)} bytes")
-    if not np.array_equal(_bytes(a, _SCAN_PHYS), before):
-        raise ValueError("cohesionBroken not restored")
+    if not np.array_equal(restored, before):
+        moved = np.flatnonzero(restored != before)
+        raise ValueError(f"cohesionBroken not restored (bytes {moved[:8].tolist()} of "
+                         f"{len(moved)} differ; toggled byte {int(diff[0]) if len(diff) else -1})")
     return int(diff[0])
+
+
+def _agreed_cohesion_offset(probes) -> int:
+    """:func:`_cohesion_offset` three times over the probe bonds (repeating them when there
+    are fewer): every probe that passes must give the same offset, and one failing probe (its
+    window's heap neighbour changed) does not sink the raw path while another passes."""
+    found, errors = set(), []
+    for phys in (list(probes) * 3)[:3]:
+        try:
+            found.add(_cohesion_offset(phys))
+        except ValueError as exc:
+            errors.append(str(exc))
+    if len(found) != 1:
+        raise ValueError(f"cohesionBroken offsets {sorted(found)} ({'; '.join(errors)})")
+    return found.pop()
 
 
 def _field_offset(obj, name: str, vector: bool, window: int, salt: int) -> int:
@@ -407,12 +458,14 @@ def _field_offset(obj, name: str, vector: bool, window: int, salt: int) -> int:
     vals = [1.0e-7 * (1 + salt) * (1.0 + 0.123456789 * j) + 0.987654321 for j in range(3)]
     sentinel = tuple(vals) if vector else vals[0]
     pattern = struct.pack("<3d", *vals) if vector else struct.pack("<d", vals[0])
-    before = _bytes(a, window)
+    s_before, s_after, s_restored = _snapshots(3, _extent(a, window))
+    before = _read_into(a, s_before)
     setattr(obj, name, sentinel)
     try:
-        after = _bytes(a, window)
+        after = _read_into(a, s_after)
     finally:
         setattr(obj, name, old)
+    restored = _read_into(a, s_restored)  # before anything below allocates
     raw = after.tobytes()
     hits = [m.start() for m in re.finditer(re.escape(pattern), raw)]
     diff = np.flatnonzero(before != after)
@@ -420,7 +473,7 @@ def _field_offset(obj, name: str, vector: bool, window: int, salt: int) -> int:
                                                           diff.max() >= hits[0] + len(pattern))):
         raise ValueError(f"{type(obj).__name__}.{name}: sentinel found at {hits[:3]}, "
                          f"{len(diff)} bytes changed")
-    if not np.array_equal(_bytes(a, window), before):
+    if not np.array_equal(restored, before):
         raise ValueError(f"{type(obj).__name__}.{name} not restored")
     return hits[0]
 
@@ -449,7 +502,7 @@ def _probe_layout(refs: list, phys: list, probes: list, forces: bool) -> dict:
     _LAYOUT = {"objects": o1, "holder_ptr": o2}  # address() works from here on
     lay = dict(_LAYOUT)
     lay["geom"], lay["phys"] = _interaction_offsets([refs[k] for k in probes])
-    lay["coh"] = _cohesion_offset(phys[probes[0]])
+    lay["coh"] = _agreed_cohesion_offset([phys[k] for k in probes[:3]])
     if forces:
         pr = probes[:4]
         lay["forces"] = _force_offsets([phys[k] for k in pr], [refs[k].geom for k in pr])
