@@ -62,11 +62,13 @@ include: "workflow/rules/bench_sph.smk"
 include: "workflow/rules/bench_esys.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/stability.smk"
+include: "workflow/rules/speed_accuracy.smk"
 
 
 rule all:
-    # every chapter's figures and tables at the chosen preset (benchmarks are separate targets:
-    # sph_benchmarks, results/benchmarks/dem_overhead.csv, results/benchmarks/coupling.csv)
+    # every chapter's figures and tables at the chosen preset, and the speed-accuracy trade per
+    # family (it includes results/benchmarks/coupling.csv; the other benchmarks are separate
+    # targets: sph_benchmarks, results/benchmarks/dem_overhead.csv)
     default_target: True
     input:
         [f"results/figures/{fig}.png" for fig in specs.figure_scenes(config, "bonded_compression")],
@@ -75,6 +77,7 @@ rule all:
         "results/figures/fig_6_6.png",
         "results/figures/fig_6_7.png",
         rules.ch7.input,
+        rules.speed_accuracy.input,
         claims_ledger.LEDGER,
 
 

@@ -91,6 +91,26 @@ def run_summary(ts: pd.DataFrame, depth: float, fit_from: float = 0.5) -> dict:
     }
 
 
+def run_row(meta: dict, ts: pd.DataFrame) -> dict:
+    """One run of the pure-shear family as a row of the runs table: its spec's loading and
+    fluid, :func:`run_summary` of its time series, the run's apparent viscosity
+    ``sigma_diff / (2 rate)`` [Pa s] and its cost (``meta.json``'s steps, wall_s, SPH plan)."""
+    spec = meta["spec"]
+    depth = spec["block"]["width"] / spec["block"]["nx"]
+    s = run_summary(ts, depth)
+    plan = meta["sph_plan"]
+    return {"variant": spec["variant"], "viscosity_applied": spec["fluid"]["viscosity"],
+            "sigma_diff": spec["loading"]["differential_stress"],
+            "mean_stress_initial": spec["loading"]["mean_stress"], **s,
+            "viscosity_run": spec["loading"]["differential_stress"]
+            / (PLANE_STRAIN_FACTOR * s["rate"]),
+            "coupling_interval": int(spec["fluid"].get("coupling_interval", 1)),
+            "dt": meta["dt"], "steps": meta["steps"], "wall_s": meta["wall_s"],
+            "density": plan["rho"], "c0": plan["c0"], "reynolds": plan["reynolds"],
+            "dt_criterion": plan["dt_criterion"],
+            "viscosity_model": spec["fluid"]["viscosity_model"]}
+
+
 def viscosity_from_runs(sigma_diff, rate, factor: float = PLANE_STRAIN_FACTOR) -> dict:
     """Fit sigma_diff = a + factor mu rate over the runs of one viscosity: mu, its standard
     error, the intercept a [Pa] and R^2."""

@@ -23,6 +23,7 @@ CATEGORIES = {
     "ch6": "6.3 Coupled SPH-DEM viscosity",
     "ch7": "7 Oblique boudinage (DEM)",
     "claims": "Claims (all chapters)",
+    "speed": "Speed vs accuracy",
     "stability": "Stability at the extremes",
 }
 # keys never reported as "varied": they name the run, not its parameters

@@ -143,6 +143,8 @@ def main():
     ap.add_argument("--pysph-python", default=str(ROOT / ".venv-pysph/bin/python"))
     ap.add_argument("--out", default=str(ROOT / "results/benchmarks/sph_poiseuille.csv"))
     ap.add_argument("--png", default=None)
+    ap.add_argument("--no-pysph", action="store_true",
+                    help="ours only (the speed-accuracy levels): no PySPH rows")
     args = ap.parse_args()
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -153,7 +155,7 @@ def main():
         rows.append(row)
         print(json.dumps(row), flush=True)
 
-    reason = ensure_pysph(args.pysph_python)
+    reason = None if args.no_pysph else ensure_pysph(args.pysph_python)
     work = out.parent / "pysph_work"
     work.mkdir(exist_ok=True)
     for n in args.resolutions:
@@ -163,7 +165,7 @@ def main():
                 for th in args.threads if kernel == "quintic" else [1]:
                     emit(run_ours(n, kernel, dtf, th, args.t_end))
         emit(run_ours(n, "quintic", 1.0, 1, args.t_end, viscosity="strain_rate"))
-    for th in args.threads:
+    for th in [] if args.no_pysph else args.threads:
         if reason is None:
             for r in run_pysph(args.pysph_python, args.resolutions, th, args.t_end, work):
                 emit(r)
