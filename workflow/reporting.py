@@ -22,6 +22,8 @@ CATEGORIES = {
     "calibration": "5 Calibration",
     "ch6": "6.3 Coupled SPH-DEM viscosity",
     "ch7": "7 Oblique boudinage (DEM)",
+    "ch8": "8 Boudinage in simple and sub-simple shear (DEM)",
+    "ch9": "9 Comparisons",
     "claims": "Claims (all chapters)",
     "speed": "Speed vs accuracy",
     "stability": "Stability at the extremes",
