@@ -78,6 +78,8 @@ rule all:
         "results/figures/fig_6_6.png",
         "results/figures/fig_6_7.png",
         rules.ch7.input,
+        rules.ch8.input,
+        rules.ch9.input,
         rules.speed_accuracy.input,
         claims_ledger.LEDGER,
 

@@ -18,6 +18,8 @@ import pandas as pd
 # chapter -> its claims table (written by that chapter's rules); adding a chapter is one line
 CHAPTER_CLAIMS = {
     "ch7": "results/claims/ch7.csv",
+    "ch8": "results/claims/ch8.csv",
+    "ch9": "results/claims/ch9.csv",
 }
 LEDGER = "results/claims/all.csv"
 CLAIM_COLUMNS = ["claim_id", "thesis_ref", "statement", "metric", "measured", "expected", "pass"]

@@ -100,10 +100,16 @@ rule ch8_tables:
         details=CH8.tables("detail.csv"),
     output:
         runs="results/tables/ch8_runs.csv",
-        jeffery="results/tables/jeffery_8.csv",
-        verification="results/tables/verification_8.csv",
-        table_8_3="results/tables/table_8_3.csv",
-        cost="results/tables/ch8_cost.csv",
+        jeffery=REPORT.table("results/tables/jeffery_8.csv", "Jeffery 8", "ch8",
+                             "table_jeffery_8", scenes=["ch8_jeffery"]),
+        verification=REPORT.table("results/tables/verification_8.csv", "verification 8",
+                                  "ch8", "table_verification_8",
+                                  scenes=["ch8_verify_simple", "ch8_verify_subsimple",
+                                          "ch8_verify_subsimple_pl"]),
+        table_8_3=REPORT.table("results/tables/table_8_3.csv", "Table 8-3", "ch8",
+                               "table_8_3", scenes=["ch8_rate", "ch8_layer"]),
+        cost=REPORT.table("results/tables/ch8_cost.csv", "ch8 cost", "ch8", "table_ch8_cost",
+                          scenes=list(CH8_VARIANTS), sub="Cost"),
         claims="results/claims/ch8.csv",
     log:
         "results/tables/ch8_tables.log",
@@ -121,7 +127,7 @@ rule fig_8_verify_series:
         markers=lambda wc: CH8.tables("series.csv", [
             {"06": "ch8_verify_simple", "09": "ch8_verify_subsimple_pl"}[wc.n]]),
     output:
-        "results/figures/fig_8_{n}.png",
+        REPORT.figure("results/figures/fig_8_{n}.png", "8-{n}", "ch8", "fig_8"),
     wildcard_constraints:
         n="06|09",
     params:
@@ -140,7 +146,7 @@ rule fig_8_markers:
         unpack(run_inputs(lambda wc: CH8.metas(
             {"07": "ch8_verify_simple", "10": "ch8_verify_subsimple_pl"}[wc.n]))),
     output:
-        "results/figures/fig_8_{n}.png",
+        REPORT.figure("results/figures/fig_8_{n}.png", "8-{n}", "ch8", "fig_8"),
     wildcard_constraints:
         n="07|10",
     params:
@@ -160,7 +166,7 @@ rule fig_8_11:
         flow=CH8.tables("extra.csv", ["ch8_verify_subsimple_pl", "ch8_verify_subsimple",
                                       "ch8_verify_simple"]),
     output:
-        "results/figures/fig_8_11.png",
+        REPORT.figure("results/figures/fig_8_11.png", "8-11", "ch8", "fig_8"),
     params:
         title="Fig 8-8 / 8-11: particle velocities and flow apophyses (interior fit)",
     log:
@@ -176,7 +182,7 @@ rule fig_8_jeffery:
         rotation=CH8.tables("series.csv", ["ch8_jeffery"]),
         jeffery="results/tables/jeffery_8.csv",
     output:
-        "results/figures/fig_8_{n}.png",
+        REPORT.figure("results/figures/fig_8_{n}.png", "8-{n}", "ch8", "fig_8"),
     wildcard_constraints:
         n="13|14",
     params:
@@ -208,7 +214,7 @@ rule fig_8_states:
     input:
         unpack(run_inputs(lambda wc: CH8.metas(CH8_STATES[wc.n][0], CH8_STATES[wc.n][1]))),
     output:
-        "results/figures/fig_8_{n}.png",
+        REPORT.figure("results/figures/fig_8_{n}.png", "8-{n}", "ch8", "fig_8"),
     wildcard_constraints:
         n="|".join(CH8_STATES),
     params:
@@ -227,7 +233,7 @@ rule fig_8_35:
                            ("ch8_pure_stage", "ch8_one_stage", "ch8_two_stage",
                             "ch8_simple_stage")])),
     output:
-        "results/figures/fig_8_35.png",
+        REPORT.figure("results/figures/fig_8_35.png", "8-35", "ch8", "fig_8"),
     params:
         mode="final",
         title="Fig 8-35: pure shear, sub-simple (one stage), pure then simple (two stages), "
@@ -260,7 +266,7 @@ rule fig_8_plots:
         tables=lambda wc: [CH8.table(s, v, "series.csv") for s, v in CH8.plot_runs(wc.n, CH8_PLOTS[wc.n][0])],
         summaries=lambda wc: [CH8.table(s, v, "summary.json") for s, v in CH8.plot_runs(wc.n, CH8_PLOTS[wc.n][0])],
     output:
-        "results/figures/fig_8_{n}.png",
+        REPORT.figure("results/figures/fig_8_{n}.png", "8-{n}", "ch8", "fig_8"),
     wildcard_constraints:
         n="|".join(CH8_PLOTS),
     params:

@@ -46,7 +46,7 @@ rule ch9_claims:
         ch7_runs="results/tables/ch7_runs.csv",
         ch8_runs="results/tables/ch8_runs.csv",
     output:
-        claims=REPORT.claims("results/claims/ch9.csv", "ch9"),
+        claims="results/claims/ch9.csv",
         shapes="results/tables/block_shapes_9.csv",
         choice="results/tables/ch9_pinch_and_swell.json",
     params:
@@ -64,7 +64,7 @@ rule fig_9_02:
         unpack(run_inputs([f"{RUN_ROOT}/{s}/{v}/meta.json" for s, v in CH9_PURE + CH9_SIMPLE])),
         choice="results/tables/ch9_pinch_and_swell.json",
     output:
-        REPORT.figure("results/figures/fig_9_02.png", "9-2", "ch9", "fig_9_02"),
+        REPORT.figure("results/figures/fig_9_02.png", "9-02", "ch9", "fig_9_02"),
     log:
         "results/figures/fig_9_02.log",
     script:
