@@ -82,7 +82,7 @@ def test_slurm_profile_resolves_default_workflow(tmp_path):
 
 
 def test_ch8_chain_plans_the_two_stage_dependency(tmp_path):
-    """`ch8` at smoke (not in `all`: docs/results/ch8.md): the DAG holds every chapter table and
+    """`ch8` at smoke (in `all`; docs/results/ch8.md): the DAG holds every chapter table and
     the second stage's run continues the first stage's (its simulate job is a dependency)."""
     r = snakemake("-n", "-p", "--cores", "1", "--config", "preset=smoke", "--directory",
                   str(tmp_path), "ch8")
