@@ -19,6 +19,31 @@ import numpy as np
 from numba import njit
 
 
+@njit(inline="always")
+def pair_force(dx, dy, dvx, dvy, s, cutoff, k, alpha, doubled, dash_half):
+    """Force on disc i of the pair (i, j) (model units): ``dx, dy`` = pos_i - pos_j,
+    ``dvx, dvy`` = vel_i - vel_j, ``s`` = r_i + r_j; ``doubled``: both discs flagged. Returns
+    (fx, fy, hit); hit False (and no force) beyond ``cutoff x s`` or at zero distance. Swapping
+    i and j negates every input difference, so the result is exactly -(fx, fy): Newton's third
+    law holds bit for bit whichever disc of a pair computes it."""
+    d2 = dx * dx + dy * dy
+    lim = cutoff * s
+    if d2 >= lim * lim or d2 == 0.0:
+        return 0.0, 0.0, False
+    d = np.sqrt(d2)
+    f = 2.0 if doubled else 1.0
+    fx = 0.0
+    fy = 0.0
+    if d < s:
+        fe = f * k / s * (s - d)  # repulsive: along +n on i (n = (pi - pj)/d)
+        fx += fe * dx / d
+        fy += fe * dy / d
+    c_d = f * alpha * (0.5 * s if dash_half else s) / d
+    fx -= c_d * dvx
+    fy -= c_d * dvy
+    return fx, fy, True
+
+
 @njit(cache=True)
 def _matrix_forces(pos, vel, rad, k, alpha, cutoff, double, dash_half, out, cell, order, count,
                    fill):
@@ -80,24 +105,12 @@ def _matrix_forces(pos, vel, rad, k, alpha, cutoff, double, dash_half, out, cell
                     j = order[q]
                     if j <= i:
                         continue
-                    dx = pos[i, 0] - pos[j, 0]
-                    dy = pos[i, 1] - pos[j, 1]
-                    d2 = dx * dx + dy * dy
-                    s = rad[i] + rad[j]
-                    lim = cutoff * s
-                    if d2 >= lim * lim or d2 == 0.0:
+                    fx, fy, hit = pair_force(
+                        pos[i, 0] - pos[j, 0], pos[i, 1] - pos[j, 1], vel[i, 0] - vel[j, 0],
+                        vel[i, 1] - vel[j, 1], rad[i] + rad[j], cutoff, k, alpha,
+                        double[i] and double[j], dash_half)
+                    if not hit:
                         continue
-                    d = np.sqrt(d2)
-                    f = 2.0 if (double[i] and double[j]) else 1.0
-                    fx = 0.0
-                    fy = 0.0
-                    if d < s:
-                        fe = f * k / s * (s - d)  # repulsive: along +n on i (n = (pi - pj)/d)
-                        fx += fe * dx / d
-                        fy += fe * dy / d
-                    c_d = f * alpha * (0.5 * s if dash_half else s) / d
-                    fx -= c_d * (vel[i, 0] - vel[j, 0])
-                    fy -= c_d * (vel[i, 1] - vel[j, 1])
                     out[i, 0] += fx
                     out[i, 1] += fy
                     out[j, 0] -= fx
@@ -134,6 +147,38 @@ def matrix_forces(pos, vel, rad, k, alpha, cutoff, double, dash_half, out) -> in
     Returns the number of interacting pairs. (Allocates its work arrays: per-step callers hold
     a :class:`MatrixForces`.)"""
     return MatrixForces(len(rad), 16)(pos, vel, rad, k, alpha, cutoff, double, dash_half, out)
+
+
+def critical_dt(pos, rad, mass, k, alpha, cutoff, double=None) -> float:
+    """Critical step estimate of the pair law on discs at ``pos`` (model time): per disc
+    sqrt(m / sum k/(r1+r2)) and the dashpot limit m / sum alpha (r1+r2)/d over its pairs within
+    1.05 x cutoff (r1+r2) (conservative: a margin for pairs that come closer), the minimum over
+    discs (doubled pairs count twice). inf without pairs."""
+    from scipy.spatial import cKDTree
+
+    pos = np.asarray(pos, float)
+    rad = np.asarray(rad, float)
+    n = len(rad)
+    double = np.zeros(n, bool) if double is None else np.asarray(double, bool)
+    reach = 1.05 * cutoff * 2.0 * rad.max()
+    pairs = cKDTree(pos).query_pairs(reach, output_type="ndarray")
+    if len(pairs) == 0:
+        return float("inf")
+    s = rad[pairs[:, 0]] + rad[pairs[:, 1]]
+    d = np.linalg.norm(pos[pairs[:, 0]] - pos[pairs[:, 1]], axis=1)
+    near = d < 1.05 * cutoff * s
+    pairs, s, d = pairs[near], s[near], d[near]
+    f = np.where(double[pairs[:, 0]] & double[pairs[:, 1]], 2.0, 1.0)
+    ks = np.zeros(n)
+    c = np.zeros(n)
+    for col in (0, 1):
+        np.add.at(ks, pairs[:, col], f * k / s)
+        np.add.at(c, pairs[:, col], f * alpha * s / np.maximum(d, 1e-12))
+    ok = ks > 0
+    if not ok.any():
+        return float("inf")
+    mass = np.asarray(mass, float)
+    return min(float(np.min(np.sqrt(mass[ok] / ks[ok]))), float(np.min(mass[ok] / c[ok])))
 
 
 def matrix_forces_reference(pos, vel, rad, k, alpha, cutoff, double=None, dash_half=False):

@@ -253,26 +253,84 @@ def attach_boudinage_pure_shear(spec, info) -> list:
     return ctrls
 
 
+STEPPERS = ("yade_hook", "numba")
+
+
+def matrix_stepper(spec) -> str:
+    """``matrix.stepper``: ``yade_hook`` (default: every disc in YADE, the matrix forces by
+    :class:`yade_scripts.hooks.ViscousMatrixHook`) or ``numba`` (the quasi-viscous matrix
+    discs stepped outside YADE, :class:`coupling.matrix_band.MatrixStepper`)."""
+    kind = spec.get("matrix", {}).get("stepper", "yade_hook")
+    if kind not in STEPPERS:
+        raise ValueError(f"matrix.stepper = {kind!r}: allowed {list(STEPPERS)}")
+    return kind
+
+
+def viscous_law(spec, info) -> tuple[list, np.ndarray]:
+    """The discs the quasi-viscous law acts on (every disc, see module doc; none for the
+    elastic matrix) and their doubling flags (``material.layer_double``)."""
+    m = spec["material"]
+    kind = matrix_type(spec)
+    ids = [int(i) for i in info["particle_ids"]]
+    tags = np.asarray(info["tags"])
+    if kind == "elastic":
+        return [], np.zeros(0, bool)
+    double = ((tags != DUCTILE_TAG) if m.get("layer_double", True)
+              else np.zeros(len(ids), bool))
+    if kind == "ductile":
+        double &= tags == LAYER_TAG
+    return ids, double
+
+
+def own_matrix_ids(spec, info) -> list:
+    """With ``matrix.stepper: numba``: the discs stepped outside YADE, i.e. the quasi-viscous
+    matrix discs that no boundary row ties to a wall (YADE keeps the layer, the walls and
+    anything bonded or driven)."""
+    if matrix_stepper(spec) != "numba" or matrix_type(spec) == "elastic":
+        return []
+    rows = {int(i) for r in (info.get("rows") or {}).values() for i in r}
+    return [int(i) for i, t in zip(info["particle_ids"], info["tags"], strict=True)
+            if t == DUCTILE_TAG and int(i) not in rows]
+
+
+def stepper_boudinage_pure_shear(spec, info, O):
+    """The numba matrix stepper (``matrix.stepper: numba``), else None (``O.step()``). Shared
+    with the chapter-8 family."""
+    own = own_matrix_ids(spec, info)
+    if not own:
+        return None
+    from coupling.matrix_band import MatrixStepper
+
+    m = spec["material"]
+    ids, double = viscous_law(spec, info)
+    flag = dict(zip(ids, double.tolist(), strict=True))
+    mine = set(own)
+    band = [i for i in ids if i not in mine]
+    walls = [int(w[0]) for w in info["walls"].values()]
+    skin = float(spec.get("matrix", {}).get("skin", 0.5)) * spec["packing"]["r_min"]
+    return MatrixStepper(O, own, band, walls, m["stiffness"], m["viscosity"],
+                         m.get("cutoff", 1.0), double=[flag[i] for i in own + band],
+                         dash_half=m.get("dash_half", False), skin=skin)
+
+
 def hooks_boudinage_pure_shear(spec, info, O) -> list:
     m = spec["material"]
     kind = matrix_type(spec)
     ids = info["particle_ids"]
     tags = np.asarray(info["tags"])
     hooks = []
-    if kind != "elastic":  # the quasi-viscous matrix acts on every pair (see module doc)
-        double = ((tags != DUCTILE_TAG) if m.get("layer_double", True)
-                  else np.zeros(len(ids), bool))
-        if kind == "ductile":
-            double &= tags == LAYER_TAG
-        hooks.append(hk.ViscousMatrixHook(O, ids, m["stiffness"], m["viscosity"],
+    own = set(own_matrix_ids(spec, info))  # stepped outside YADE (numba): not the hooks'
+    if kind != "elastic" and not own:  # the quasi-viscous matrix acts on every pair
+        vids, double = viscous_law(spec, info)
+        hooks.append(hk.ViscousMatrixHook(O, vids, m["stiffness"], m["viscosity"],
                                            m.get("cutoff", 1.0), double=double,
                                            dash_half=m.get("dash_half", False)))
     if kind != "ductile" and info.get("layer_constants"):
         hooks.append(mx.LayerBonds([i for i, t in zip(ids, tags, strict=True)
                                     if t == LAYER_TAG], info["layer_constants"]))
     g = m.get("rot_damping", 0.0)
-    if g > 0:
-        hooks.append(hk.RotationalDamping(O, ids, g))
+    if g > 0:  # the numba matrix discs carry no spin
+        hooks.append(hk.RotationalDamping(O, [i for i in ids if int(i) not in own], g))
     gl = m.get("damping", 0.0)
     if kind == "elastic" and gl > 0:
         bound = {int(i) for r in (info.get("rows") or {}).values() for i in r}
@@ -280,11 +338,23 @@ def hooks_boudinage_pure_shear(spec, info, O) -> list:
     return hooks
 
 
+def check_stepper(spec: dict, where: str) -> None:
+    """``matrix.stepper`` one of :data:`STEPPERS`, ``matrix.skin`` > 0 (fraction of r_min)."""
+    mb = spec.get("matrix", {})
+    st = mb.get("stepper", "yade_hook")
+    if st not in STEPPERS:
+        raise ConfigError(f"{where}: matrix.stepper = {st!r}: allowed {list(STEPPERS)}")
+    if not mb.get("skin", 0.5) > 0:
+        raise ConfigError(f"{where}: matrix.skin = {mb.get('skin')!r}: allowed > 0 (neighbour-"
+                          "list skin as a fraction of packing.r_min)")
+
+
 def check_matrix(spec: dict, where: str) -> None:
     """Matrix types: elastic and double need the elastic matrix's bond cohesion; double needs a
     band thicker than the layer."""
     m, g = spec["material"], spec["geometry"]
     kind = m.get("matrix", "ductile")
+    check_stepper(spec, where)
     if kind in ("elastic", "double") and "matrix_cohesion" not in m:
         raise ConfigError(f"{where}: material.matrix = {kind} needs material.matrix_cohesion "
                           "(>= 0, the elastic matrix's micro cohesion)")
@@ -299,4 +369,5 @@ BOUDINAGE_PURE_SHEAR = Family(
     {"packing": PACKING_KEYS, "material": BONDED_KEYS + ("stiffness", "viscosity"),
      "loading": ("strain_rate", "t0", "t1", "confining_stress", "final_strain"),
      "run": RUN_KEYS, "guards": ("max_speed",), "geometry": ("dip", "thickness", "ends")},
-    hooks=hooks_boudinage_pure_shear, derive=steps_for_strain, check=check_matrix)
+    hooks=hooks_boudinage_pure_shear, stepper=stepper_boudinage_pure_shear,
+    derive=steps_for_strain, check=check_matrix)

@@ -350,6 +350,7 @@ def derive(spec: dict) -> None:
 
 
 def check(spec: dict, where: str) -> None:
+    ch7.check_stepper(spec, where)
     g, ld = spec["geometry"], spec["loading"]
     setup = g.get("setup", "layer")
     mode = ld.get("mode", "simple")
@@ -391,6 +392,7 @@ BOUDINAGE_SHEAR = Family(
     {"packing": PACKING_KEYS, "material": BONDED_KEYS + ("stiffness", "viscosity"),
      "loading": ("t0", "t1"), "run": RUN_KEYS, "guards": ("max_speed",),
      "geometry": ("setup",)},
-    hooks=hooks_boudinage_shear, derive=derive, check=check,
+    hooks=hooks_boudinage_shear, stepper=ch7.stepper_boudinage_pure_shear, derive=derive,
+    check=check,
     continue_state=continue_boudinage_shear,
     doc="ch. 8: matrix / rigid block / oblique layer under simple, sub-simple or pure shear")

@@ -91,15 +91,21 @@ def guards_clear(rec, info, guards) -> bool:
     the energy non-finite; positions only become non-finite through them."""
     from yade import utils
 
+    ext = rec.external  # discs stepped outside YADE (their own reductions)
     if getattr(rec, "_guard_m_min", None) is None:
         O = rec.O
-        rec._guard_m_min = min(O.bodies[i].state.mass for i in rec.ids)
-    e = utils.kineticEnergy()
+        rec._guard_m_min = min([O.bodies[i].state.mass for i in rec.yade_ids]
+                               + ([float(ext.masses.min())] if ext is not None and
+                                  len(ext.masses) else []))
+    e = rec.kinetic_energy()
     if not (math.isfinite(e) and e < 0.5 * rec._guard_m_min * guards["max_speed"] ** 2):
         return False
     lo, hi = utils.aabbExtrema(0.0, True)
     x0, x1, y0, y1 = info["domain"]
     box = (lo[0], lo[1], hi[0], hi[1])
+    eb = ext.bounds() if ext is not None else None
+    if eb is not None:
+        box = (min(box[0], eb[0]), min(box[1], eb[1]), max(box[2], eb[2]), max(box[3], eb[3]))
     return all(map(math.isfinite, box)) and x0 <= lo[0] and hi[0] <= x1 and y0 <= lo[1] \
         and hi[1] <= y1
 
@@ -111,7 +117,10 @@ def _no_gravity(O) -> bool:
 
 
 def _partners(O, pid: int) -> set:
-    """Ids of the bodies in real interactions with ``pid`` (walls included)."""
+    """Ids of the bodies in real interactions with ``pid`` (walls included; none for a disc
+    stepped outside YADE)."""
+    if O.bodies[pid] is None:
+        return set()
     return {i.id2 if i.id1 == pid else i.id1 for i in O.interactions.withBody(pid)}
 
 
@@ -167,6 +176,19 @@ def latest_checkpoint(ckdir: Path):
         if side.exists():  # the sidecar is written last: a checkpoint without it is incomplete
             return ck, json.loads(side.read_text())
     return None, None
+
+
+def external_discs(stepper):
+    """The stepper when it steps discs outside YADE (the recorder reads them from it)."""
+    return stepper if stepper is not None and hasattr(stepper, "fill_state") else None
+
+
+def in_yade(stepper):
+    """Context in which every disc is a YADE body (for ``O.save``: checkpoints, final states)."""
+    import contextlib
+
+    ext = external_discs(stepper)
+    return ext.in_yade() if ext is not None else contextlib.nullcontext()
 
 
 STATE = "final_state"  # a first stage's final state: snapshots/final_state.yade.gz + .json
@@ -279,7 +301,7 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int,
     rec = Recorder(O, out, {k: tuple(v) for k, v in info["walls"].items()}, info["particle_ids"],
                    np.array(info["tags"]),
                    np.array(held["bonds"]).reshape(-1, 2) if held else None,
-                   rows=info.get("rows"))
+                   rows=info.get("rows"), external=external_discs(stepper))
     rec.time0 = float(info.get("time0", 0.0))
     if held:
         rec.active[:] = np.array(held["active"], dtype=bool)
@@ -304,7 +326,8 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int,
             if ck_every and step % ck_every == 0 and step < target:
                 rec.flush()
                 name = f"ckpt_{step:09d}"
-                O.save(str(ckdir / f"{name}.yade.gz"))
+                with in_yade(stepper):
+                    O.save(str(ckdir / f"{name}.yade.gz"))
                 if stepper is not None:
                     stepper.save(ckdir / f"{name}.npz")
                 write_json(ckdir / f"{name}.json", {
@@ -334,7 +357,8 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int,
     if loop.stage_step != target:
         raise RuntimeError(f"stopped at step {loop.stage_step}, target {target}")
     if r.get("save_state"):
-        save_state(O, work / "snapshots", spec, info, rec, target)
+        with in_yade(stepper):
+            save_state(O, work / "snapshots", spec, info, rec, target)
     wall = time.time() - t_start
     return {
         "status": "completed",

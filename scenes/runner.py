@@ -102,7 +102,8 @@ class StepLoop:
 
         O = self.O
         try:
-            crit = tstep.check_time_step(O, self.hooks)
+            crit = tstep.check_time_step(O, self.hooks + ([self.stepper] if self.stepper
+                                                          is not None else []))
         except ValueError as exc:
             raise Refused(str(exc)) from None
         print(f"[run] dt = {O.dt:.4g}, critical estimate {crit:.4g} ({O.dt / crit:.2f} of it)",
@@ -126,7 +127,7 @@ def start_in_memory(spec: dict, O, packing: dict, out, target: int | None = None
     from pathlib import Path
 
     from scenes.registry import family
-    from scenes.run_scene import check_guards
+    from scenes.run_scene import check_guards, external_discs
     from yade_scripts.recorder import Recorder
 
     fam = family(spec["family"])
@@ -136,7 +137,8 @@ def start_in_memory(spec: dict, O, packing: dict, out, target: int | None = None
     hooks = fam.hooks(spec, info, O) if fam.hooks else []
     stepper = fam.stepper(spec, info, O) if fam.stepper else None
     rec = Recorder(O, Path(out), {k: tuple(v) for k, v in info["walls"].items()},
-                   info["particle_ids"], np.array(info["tags"]), rows=info.get("rows"))
+                   info["particle_ids"], np.array(info["tags"]), rows=info.get("rows"),
+                   external=external_discs(stepper))
     rec.open(None)
     return StepLoop(O, spec, info, ctrls, hooks, stepper, rec,
                     spec["run"]["steps"] if target is None else target, check_guards)

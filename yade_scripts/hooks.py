@@ -90,32 +90,16 @@ class ViscousMatrixHook:
 
     def critical_dt(self, O) -> float:
         """sqrt(m / sum k/(r1+r2)) and the dashpot limit m / sum alpha (r1+r2)/d over pairs
-        within 1.05 x cutoff (r1+r2) of the current state (conservative, as
-        :func:`critical_dt`)."""
+        within 1.05 x cutoff (r1+r2) of the current state
+        (:func:`dem_kernels.viscous.critical_dt`)."""
         import numpy as np
-        from scipy.spatial import cKDTree
+
+        from dem_kernels.viscous import critical_dt
 
         st = self.bulk.read()
-        pos = st[:, 0:2]
         mass = np.array([O.bodies[i].state.mass for i in self.ids])
-        reach = 1.05 * self.cutoff * 2.0 * self.rad.max()
-        pairs = cKDTree(pos).query_pairs(reach, output_type="ndarray")
-        if len(pairs) == 0:
-            return float("inf")
-        s = self.rad[pairs[:, 0]] + self.rad[pairs[:, 1]]
-        d = np.linalg.norm(pos[pairs[:, 0]] - pos[pairs[:, 1]], axis=1)
-        near = d < 1.05 * self.cutoff * s
-        pairs, s, d = pairs[near], s[near], d[near]
-        f = np.where(self.double[pairs[:, 0]] & self.double[pairs[:, 1]], 2.0, 1.0)
-        k = np.zeros(len(self.ids))
-        c = np.zeros(len(self.ids))
-        for col in (0, 1):
-            np.add.at(k, pairs[:, col], f * self.k / s)
-            np.add.at(c, pairs[:, col], f * self.alpha * s / np.maximum(d, 1e-12))
-        ok = k > 0
-        dt_el = float(np.min(np.sqrt(mass[ok] / k[ok]))) if ok.any() else float("inf")
-        dt_visc = float(np.min(mass[ok] / c[ok])) if ok.any() else float("inf")
-        return min(dt_el, dt_visc)
+        return critical_dt(st[:, 0:2], self.rad, mass, self.k, self.alpha, self.cutoff,
+                           self.double)
 
     def forces(self):
         """Matrix forces (M, 2) from the current state (no write): the hook's own buffer,

@@ -72,9 +72,13 @@ class Recorder:
         tags: np.ndarray,
         bonds: np.ndarray | None = None,
         rows: dict | None = None,
+        external=None,
     ):
         """``walls``: name -> (body id, normal axis, centre-to-inner-face offset[, force wall]);
-        the recorded ``<wall>_pos`` is the inner face, the surface the particles touch."""
+        the recorded ``<wall>_pos`` is the inner face, the surface the particles touch.
+        ``external``: discs stepped outside YADE (``coupling.matrix_band.MatrixStepper``: its
+        ``own_ids``, ``radius``, ``masses``, ``fill_state``, ``kinetic_energy``, ``bounds``);
+        they are recorded with YADE's discs, in ``particle_ids`` order."""
         from yade.wrapper import Subdomain
 
         self.O = O
@@ -88,7 +92,19 @@ class Recorder:
         self.walls = walls
         self.ids = [int(i) for i in particle_ids]
         self.tags = np.asarray(tags)
-        self.radius = np.array([O.bodies[i].shape.radius for i in self.ids])
+        self.external = external
+        ext = set(external.own_ids) if external is not None else set()
+        self.yade_ids = [i for i in self.ids if i not in ext]
+        # rows of the YADE and the external discs in particle_ids order
+        self._yade_rows = np.array([k for k, i in enumerate(self.ids) if i not in ext], int)
+        pos_of = {i: k for k, i in enumerate(self.ids)}
+        self._ext_rows = (np.array([pos_of[i] for i in external.own_ids], int)
+                          if external is not None else np.zeros(0, int))
+        self.radius = np.zeros(len(self.ids))
+        self.radius[self._yade_rows] = [O.bodies[i].shape.radius for i in self.yade_ids]
+        if external is not None:
+            self.radius[self._ext_rows] = external.radius
+            self._ext_state = np.zeros((len(self._ext_rows), 13))
         self.sub = Subdomain()
         self.bonds = np.zeros((0, 2), dtype=np.int64) if bonds is None else np.asarray(bonds)
         self.active = np.ones(len(self.bonds), dtype=bool)
@@ -463,8 +479,6 @@ class Recorder:
 
     # -- time series -----------------------------------------------------------------------
     def record(self, step: int) -> dict:
-        from yade import utils
-
         O = self.O
         row = {"step": step, "time": O.time - self.time0}
         for name, (bid, axis, face, *flags) in self.walls.items():
@@ -483,16 +497,34 @@ class Recorder:
                 fx += f[0]
                 fy += f[1]
             row[f"{name}_fx"], row[f"{name}_fy"] = fx, fy
-        row["kinetic_energy"] = utils.kineticEnergy()
+        row["kinetic_energy"] = self.kinetic_energy()
         row["n_bonds"] = int(self.active.sum())
         row["n_broken"] = int(len(self.active) - self.active.sum())
         self._tsw.writerow([row[c] for c in self.ts_cols])
         return row
 
+    def kinetic_energy(self) -> float:
+        """YADE's kinetic energy of its bodies plus the external discs'."""
+        from yade import utils
+
+        e = utils.kineticEnergy()
+        return e + self.external.kinetic_energy() if self.external is not None else e
+
     def state(self) -> np.ndarray:
-        """(M, 13) pos, vel, angVel, ori(x, y, z, w) of the particles, one bulk read."""
+        """(M, 13) pos, vel, angVel, ori(x, y, z, w) of the particles (one bulk read of the
+        YADE discs, the external ones from their stepper), in particle_ids order."""
         m = len(self.ids)
-        return np.fromiter(self.sub.getStateValuesFromIds(self.ids), float, 13 * m).reshape(m, 13)
+        if self.external is None:
+            return np.fromiter(self.sub.getStateValuesFromIds(self.ids), float,
+                               13 * m).reshape(m, 13)
+        out = np.empty((m, 13))
+        my = len(self.yade_ids)
+        if my:
+            out[self._yade_rows] = np.fromiter(self.sub.getStateValuesFromIds(self.yade_ids),
+                                               float, 13 * my).reshape(my, 13)
+        self.external.fill_state(self._ext_state)
+        out[self._ext_rows] = self._ext_state
+        return out
 
     def snapshot(self, step: int) -> Path:
         st = self.state()

@@ -294,3 +294,16 @@ $defs:
         additionalProperties: false
         properties:
           max_speed: {$ref: "#/$defs/positive"}
+      matrix:
+        description: ch. 7 / 8 quasi-viscous matrix, how it is stepped (coupling/matrix_band.py)
+        type: object
+        additionalProperties: false
+        properties:
+          stepper:
+            enum: [yade_hook, numba]
+            description: >
+              yade_hook (default) = every disc a YADE body, the matrix forces written by a
+              per-step hook; numba = the matrix discs stepped in numba outside YADE, only the
+              interface (the YADE discs the matrix law acts on, the walls) exchanged each step
+          skin: {type: number, exclusiveMinimum: 0, maximum: 5,
+                 description: "numba stepper: neighbour-list skin / packing.r_min (default 0.5)"}

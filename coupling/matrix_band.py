@@ -1,0 +1,369 @@
+"""The quasi-viscous matrix stepped in numba outside YADE, coupled to YADE through the interface
+band (issue 15; model units).
+
+Who owns what:
+
+* the **matrix discs** (``own_ids``: no rotation, no bonds) live here, in numba arrays: positions,
+  velocities, masses; they are erased from YADE's body container (YADE neither integrates nor
+  collides them, and no per-body loop of YADE visits them);
+* **YADE** keeps the bonded layer, the walls and every body a boundary controller drives (bonded
+  or soft-bonded rows): ``band_ids`` are the YADE discs the matrix law acts on (the thesis's
+  viscous law acts on every pair: layer-layer pairs doubled, matrix-layer pairs across the
+  interface), ``wall_ids`` the box walls the matrix discs touch.
+
+One step (:meth:`MatrixStepper.step`, in place of ``O.step()``):
+
+1. the band: one bulk read of the YADE discs' state and of the walls'
+   (``Subdomain.getStateValuesFromIds``, :class:`yade_scripts.hooks.BulkState`);
+2. numba: the pair law over matrix and band discs together (one neighbour list over both,
+   rebuilt when a disc or wall moved more than half the skin), the matrix discs' wall contacts
+   (YADE's Box-Sphere geometry and frictionless Cundall-Strack law, reproduced), then YADE's
+   leapfrog for the matrix discs (with NewtonIntegrator's damping, if any);
+3. the hand-back: every band disc's pair force by ``O.forces.setPermF`` (as the YADE-side hook
+   does: the same step), and each wall's sum of the matrix discs' contact forces through a
+   ``ForceEngine`` placed before NewtonIntegrator (so it appears in ``O.forces.f`` of the
+   wall: the force-controlled walls move under it and the recorder reads it, with nothing
+   changed in the controllers);
+4. ``O.step()``.
+
+Every pair force is evaluated from both of its discs and the two results are exact negatives
+(:func:`dem_kernels.viscous.pair_force`): Newton's third law holds bit for bit across the band;
+a disc-wall force and its opposite on the wall are the same double negated.
+
+Outputs keep the run-directory contract: the recorder reads the matrix discs from here
+(:meth:`fill_state`, :meth:`kinetic_energy`, :meth:`bounds`); for YADE's own writers (VTK) and
+for ``O.save`` (checkpoints, a first stage's final state) the matrix discs are put back into
+YADE with their current state (:meth:`in_yade`), so a saved scene is complete (the same as a
+scene run with the YADE-side hook) and a resumed or continued run takes them from it.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import time
+from collections import deque
+
+import numpy as np
+
+from dem_kernels import matrix_step as ms
+from yade_scripts import engines as eng
+from yade_scripts.hooks import BulkState
+
+# group mask of a matrix disc put back into YADE only for a VTK write: NewtonIntegrator's mask
+# (NEWTON_MASK) excludes it and it has no bound, so YADE neither moves nor collides it
+PARKED_MASK = 0b1000
+NEWTON_MASK = 0b0111
+WALL_ENGINE = "matrix_wall_force_"  # label prefix of the walls' ForceEngines
+PHASES = ("exchange", "numba", "lists", "yade")
+
+
+def _threads() -> int:
+    import numba
+
+    n = int(os.environ.get("OMP_NUM_THREADS", "1") or 1)
+    return max(1, min(n, numba.config.NUMBA_NUM_THREADS))
+
+
+class MatrixStepper:
+    """Step the matrix discs ``own_ids`` in numba and YADE (``O``) with them.
+
+    Args:
+        O: YADE's Omega, the scene built with every disc as a YADE body (the matrix discs are
+            taken out here).
+        own_ids: body ids of the matrix discs stepped here (translation only).
+        band_ids: body ids of the YADE discs the pair law also acts on.
+        wall_ids: box walls the matrix discs may touch.
+        k, alpha, cutoff, dash_half: the pair law (:func:`dem_kernels.viscous.pair_force`).
+        double: per disc of ``own_ids + band_ids``: pairs of two flagged discs get twice the
+            force.
+        skin: neighbour-list skin (length): lists are rebuilt when a disc (or a wall) moved
+            more than skin / 2 since the last build.
+    """
+
+    def __init__(self, O, own_ids, band_ids, wall_ids, k: float, alpha: float,
+                 cutoff: float = 1.0, double=None, dash_half: bool = False,
+                 skin: float = 0.05):
+        import numba
+
+        self.own_ids = [int(i) for i in own_ids]
+        self.band_ids = [int(i) for i in band_ids]
+        self.wall_ids = list(dict.fromkeys(int(i) for i in wall_ids))
+        self.n_own, self.n_band = len(self.own_ids), len(self.band_ids)
+        self.n = self.n_own + self.n_band
+        self.k, self.alpha, self.cutoff = float(k), float(alpha), float(cutoff)
+        self.dash_half = bool(dash_half)
+        self.skin = float(skin)
+        self.double = (np.zeros(self.n, bool) if double is None
+                       else np.ascontiguousarray(double, bool))
+        if self.double.shape != (self.n,):
+            raise ValueError(f"double: one flag per disc of own_ids + band_ids ({self.n})")
+        self.threads = _threads()
+        numba.set_num_threads(self.threads)
+        n, nw = self.n, len(self.wall_ids)
+        self.pos = np.zeros((n, 2))
+        self.vel = np.zeros((n, 2))
+        self.force = np.zeros((n, 2))
+        self.rad = np.zeros(n)
+        self.mass = np.zeros(self.n_own)
+        self.pos_ref = np.zeros((n, 2))
+        self.walls = np.zeros((nw, 7))
+        self.walls_ref = np.zeros((nw, 7))
+        self.wall_ext = np.zeros((nw, 3))
+        self.wall_reach = np.zeros(nw)
+        self.wall_young = np.zeros(nw)
+        self.wall_poisson = np.zeros(nw)
+        self.wall_force = np.zeros((nw, 2))
+        self.wc_disc = np.zeros(max(64, self.n_own // 8), np.int64)
+        self.wc_wall = np.zeros_like(self.wc_disc)
+        self.n_wc = 0
+        self.chunk_max = np.zeros(64)
+        self.nlist = ms.NeighbourList(n)
+        self.out3 = np.zeros((self.n_band, 3))
+        self.timers = dict.fromkeys(PHASES, 0.0)
+        self.steps = 0
+        self.n_contacts = 0
+        self.disp = float("inf")  # largest displacement since the last list build
+        self._bodies = {}  # id -> the Python Body of an own disc (kept to put it back)
+        self._own_state = np.zeros((self.n_own, 13))
+        self.bind(O, take=True)
+
+    # ------------------------------------------------------------------ binding to YADE
+    def bind(self, O, take: bool = True) -> None:
+        """Bind to ``O`` (a fresh scene, a loaded checkpoint or first-stage state, all with the
+        matrix discs as YADE bodies): the matrix discs' state, radii and masses are read, the
+        discs erased from YADE (``take``), the walls' ForceEngines put before NewtonIntegrator,
+        NewtonIntegrator's mask set so that a disc put back for a VTK write is not moved."""
+        self.O = O
+        bodies = O.bodies
+        for i in self.own_ids + self.band_ids + self.wall_ids:
+            if i < 0 or i >= len(bodies) or bodies[i] is None:
+                raise ValueError(f"body id {i} does not exist (matrix stepper)")
+        own = BulkState(O, self.own_ids)
+        st = own.read()
+        self._own_state[:] = st
+        self.pos[: self.n_own] = st[:, 0:2]
+        self.vel[: self.n_own] = st[:, 3:5]
+        b0 = bodies[self.own_ids[0]] if self.own_ids else None
+        self.young = float(b0.material.young) if b0 is not None else 0.0
+        self.poisson = float(b0.material.poisson) if b0 is not None else 0.0
+        for r, i in enumerate(self.own_ids):
+            b = bodies[i]
+            self.rad[r] = b.shape.radius
+            self.mass[r] = b.state.mass
+            if (b.material.young, b.material.poisson) != (self.young, self.poisson):
+                raise ValueError("matrix stepper: every matrix disc needs one material "
+                                 f"(body {i} differs)")
+        for r, i in enumerate(self.band_ids):
+            self.rad[self.n_own + r] = bodies[i].shape.radius
+        self.band = BulkState(O, self.band_ids)
+        self.wall_bulk = BulkState(O, self.wall_ids)
+        for w, i in enumerate(self.wall_ids):
+            b = bodies[i]
+            if type(b.shape).__name__ != "Box":
+                raise ValueError(f"matrix stepper: wall {i} is not a Box")
+            self.wall_ext[w] = tuple(b.shape.extents)
+            self.wall_reach[w] = float(np.linalg.norm(self.wall_ext[w]))
+            self.wall_young[w] = b.material.young
+            self.wall_poisson[w] = b.material.poisson
+        self.setPermF = O.forces.setPermF
+        self._engines(O)
+        if take:
+            self._bodies = {i: bodies[i] for i in self.own_ids}
+            for i in self.own_ids:
+                bodies.erase(i)
+        self._read_band()
+        self.disp = float("inf")  # lists are built afresh on every bind
+
+    def _engines(self, O) -> None:
+        engines = [e for e in O.engines if not str(getattr(e, "label", "")).startswith(
+            WALL_ENGINE)]
+        newton = [k for k, e in enumerate(engines) if type(e).__name__ == "NewtonIntegrator"]
+        if len(newton) != 1:
+            raise ValueError("matrix stepper: the scene needs exactly one NewtonIntegrator")
+        from yade.wrapper import ForceEngine
+
+        self.force_engines = [ForceEngine(ids=[i], force=(0.0, 0.0, 0.0),
+                                          label=f"{WALL_ENGINE}{i}") for i in self.wall_ids]
+        k = newton[0]
+        self.newton = engines[k]
+        self.newton.mask = NEWTON_MASK
+        for b in O.bodies:
+            if b is not None and not b.groupMask & NEWTON_MASK:
+                raise ValueError(f"body {b.id} has group mask {b.groupMask}: NewtonIntegrator's "
+                                 f"mask {NEWTON_MASK} would not move it")
+        O.engines = engines[:k] + self.force_engines + engines[k:]
+        self.damping = float(self.newton.damping)
+        self.gravity = tuple(self.newton.gravity)
+        if any(self.gravity):
+            raise ValueError("matrix stepper: gravity is not supported (the scenes have none)")
+        self._vtk = [e for e in O.engines if type(e).__name__ == "VTKRecorder"]
+
+    # ------------------------------------------------------------------ one step
+    def _read_band(self) -> float:
+        """Bulk read of the band discs and the walls; returns the band discs' largest
+        displacement since the last list build."""
+        d = 0.0
+        if self.n_band:
+            d = ms.load_rows(self.band.read(), self.n_own, self.pos, self.vel, self.pos_ref)
+        if self.wall_ids:
+            ms.load_walls(self.wall_bulk.read(), self.walls)
+        return d
+
+    def _rebuild(self) -> None:
+        t = time.perf_counter()
+        self.nlist.build(self.pos, self.rad, self.cutoff, self.skin)
+        while True:
+            m = ms.wall_candidates(self.pos, self.rad, self.n_own, self.walls, self.wall_ext,
+                                   self.skin, self.wc_disc, self.wc_wall)
+            if m >= 0:
+                break
+            self.wc_disc = np.zeros(2 * -m, np.int64)
+            self.wc_wall = np.zeros_like(self.wc_disc)
+        self.n_wc = m
+        self.pos_ref[:] = self.pos
+        self.walls_ref[:] = self.walls
+        self.disp = 0.0
+        self.timers["lists"] += time.perf_counter() - t
+
+    def forces(self) -> None:
+        """Pair and wall forces of the current state (band as last read): ``force`` (own and
+        band rows), ``wall_force``. Rebuilds the lists first when they may be stale."""
+        moved = self.disp
+        wall = ms.wall_motion(self.walls, self.walls_ref, self.wall_reach) if self.wall_ids \
+            else 0.0
+        if 2.0 * moved > self.skin or moved + wall > self.skin:
+            self._rebuild()
+        t = time.perf_counter()
+        ms.pair_forces(self.pos, self.vel, self.rad, self.double, self.k, self.alpha,
+                       self.cutoff, self.dash_half, self.nlist.start, self.nlist.nbr,
+                       self.force)
+        self.n_contacts = ms.wall_contacts(self.pos, self.rad, self.young, self.walls,
+                                           self.wall_ext, self.wall_young, self.wc_disc,
+                                           self.wc_wall, self.n_wc, self.force, self.wall_force)
+        self.timers["numba"] += time.perf_counter() - t
+
+    def step(self) -> None:
+        """One step of the coupled scene (replaces ``O.step()``)."""
+        O = self.O
+        t0 = time.perf_counter()
+        self.disp = max(self.disp, self._read_band())
+        t1 = time.perf_counter()
+        self.forces()
+        t2 = time.perf_counter()
+        if self.n_band:
+            self.out3[:, 0:2] = self.force[self.n_own:]
+            it = iter(self.out3.ravel().tolist())
+            deque(map(self.setPermF, self.band_ids, zip(it, it, it, strict=True)), 0)
+        for fe, (fx, fy) in zip(self.force_engines, self.wall_force.tolist(), strict=True):
+            fe.force = (fx, fy, 0.0)
+        t3 = time.perf_counter()
+        d = ms.leapfrog(self.pos, self.vel, self.force, self.mass, self.n_own, O.dt,
+                        self.damping, self.pos_ref, self.chunk_max)
+        self.disp = max(self.disp, d)
+        t4 = time.perf_counter()
+        vtk = any(O.iter - e.iterLast >= e.iterPeriod > 0 for e in self._vtk)
+        if vtk:  # YADE's VTK writer fires in this step: it must see the matrix discs
+            with self.in_yade(parked=True):
+                O.step()
+        else:
+            O.step()
+        t5 = time.perf_counter()
+        self.timers["exchange"] += (t1 - t0) + (t3 - t2)
+        self.timers["numba"] += t4 - t3
+        self.timers["yade"] += t5 - t4
+        self.steps += 1
+
+    # ------------------------------------------------------------------ outputs
+    def fill_state(self, out) -> None:
+        """(n_own, 13) YADE-layout state rows of the matrix discs (pos, vel, angVel, ori):
+        z and spin as when they left YADE (0 and at rest for discs in the x-y plane)."""
+        out[:] = self._own_state
+        out[:, 0:2] = self.pos[: self.n_own]
+        out[:, 3:5] = self.vel[: self.n_own]
+
+    def kinetic_energy(self) -> float:
+        return float(ms.kinetic_energy(self.vel, self.mass, self.n_own))
+
+    def bounds(self):
+        """(xmin, ymin, xmax, ymax) of the matrix discs' centres."""
+        p = self.pos[: self.n_own]
+        return (*p.min(axis=0), *p.max(axis=0)) if self.n_own else None
+
+    @property
+    def radius(self) -> np.ndarray:
+        return self.rad[: self.n_own]
+
+    @property
+    def masses(self) -> np.ndarray:
+        return self.mass
+
+    @contextlib.contextmanager
+    def in_yade(self, parked: bool = False):
+        """The matrix discs back in YADE (their current state) for the duration: for
+        ``O.save`` (``parked`` False: as YADE-side discs, bounded, matrix mask) or a VTK write
+        (``parked``: not moved, not collided); erased again afterwards."""
+        O = self.O
+        st = np.zeros((self.n_own, 13))
+        self.fill_state(st)
+        for i in self.own_ids:
+            b = self._bodies[i]
+            b.groupMask = PARKED_MASK if parked else eng.MATRIX_MASK
+            b.bounded = not parked
+            b.bound = None
+            O.bodies.insertAtId(b, i)
+        if self.n_own:
+            BulkState(O, self.own_ids).write(st)
+        try:
+            yield
+        finally:
+            for i in self.own_ids:
+                if O.bodies[i] is not None:
+                    O.bodies.erase(i)
+
+    # ------------------------------------------------------------------ the runner's protocol
+    def critical_dt(self, O) -> float:
+        """Critical step of the pair law over matrix and band discs and of the matrix discs'
+        wall contacts (YADE's estimate for a disc-wall contact, sqrt(m / sum (kn + ks)))."""
+        from dem_kernels.viscous import critical_dt
+
+        self._read_band()
+        mass = np.concatenate([self.mass, [O.bodies[i].state.mass for i in self.band_ids]])
+        dt = critical_dt(self.pos, self.rad, mass, self.k, self.alpha, self.cutoff, self.double)
+        self._rebuild()
+        kt = np.zeros(self.n)
+        ms.wall_stiffness(self.pos, self.rad, self.young, self.poisson, self.walls,
+                          self.wall_ext, self.wall_young, self.wall_poisson, self.wc_disc,
+                          self.wc_wall, self.n_wc, kt)
+        ok = kt[: self.n_own] > 0
+        if ok.any():
+            dt = min(dt, float(np.sqrt(self.mass[ok] / kt[: self.n_own][ok]).min()))
+        return dt
+
+    def save(self, path) -> None:
+        """The matrix discs' state (also in the YADE checkpoint, put back by :meth:`in_yade`)."""
+        np.savez(path, ids=np.array(self.own_ids), pos=self.pos[: self.n_own],
+                 vel=self.vel[: self.n_own], steps=self.steps)
+
+    def load(self, path, O) -> None:
+        """After ``O.load`` of a checkpoint written with :meth:`in_yade`: bind to the new scene
+        (the discs' state from it) and check it against the stepper's own file."""
+        self.bind(O, take=True)
+        with np.load(path) as f:
+            if list(f["ids"]) != self.own_ids:
+                raise ValueError(f"{path}: matrix disc ids differ from the scene's")
+            if not (np.array_equal(f["pos"], self.pos[: self.n_own])
+                    and np.array_equal(f["vel"], self.vel[: self.n_own])):
+                raise ValueError(f"{path}: matrix state differs from the checkpoint's")
+            self.steps = int(f["steps"])
+
+    def rebind(self, O) -> None:
+        self.bind(O, take=True)
+
+    def meta(self) -> dict:
+        n = max(self.steps, 1)
+        return {"matrix_stepper": {
+            "kind": "numba", "matrix_discs": self.n_own, "band_discs": self.n_band,
+            "walls": len(self.wall_ids), "threads": self.threads, "skin": self.skin,
+            "list_builds": self.nlist.builds, "steps": self.steps,
+            "cost_ms_per_step": {k: 1e3 * v / n for k, v in self.timers.items()}}}
