@@ -58,6 +58,20 @@ WALL_ENGINE = "matrix_wall_force_"  # label prefix of the walls' ForceEngines
 PHASES = ("exchange", "numba", "lists", "yade")
 
 
+def _fires(e, it: int) -> bool:
+    """True if the periodic engine ``e`` (iteration period only) runs in the step that starts
+    at iteration ``it``: YADE's ``PeriodicEngine::isActivated`` without touching its state."""
+    if e.virtPeriod > 0 or e.realPeriod > 0:
+        raise ValueError(f"matrix stepper: {type(e).__name__} with a time period: only "
+                         "iterPeriod is supported")
+    if e.firstIterRun > 0 and e.nDone == 0:
+        return e.firstIterRun == it
+    n_done = 0 if it < e.iterLast else e.nDone
+    if (e.nDo < 0 or n_done < e.nDo) and e.iterPeriod > 0 and it - e.iterLast >= e.iterPeriod:
+        return True
+    return n_done == 0 and bool(e.initRun)
+
+
 def _threads() -> int:
     import numba
 
@@ -262,8 +276,8 @@ class MatrixStepper:
                         self.damping, self.pos_ref, self.chunk_max)
         self.disp = max(self.disp, d)
         t4 = time.perf_counter()
-        vtk = any(O.iter - e.iterLast >= e.iterPeriod > 0 for e in self._vtk)
-        if vtk:  # YADE's VTK writer fires in this step: it must see the matrix discs
+        # YADE's VTK writer fires in this step: it must see the matrix discs
+        if any(_fires(e, O.iter) for e in self._vtk):
             with self.in_yade(parked=True):
                 O.step()
         else:
@@ -314,9 +328,15 @@ class MatrixStepper:
             O.bodies.insertAtId(b, i)
         if self.n_own:
             BulkState(O, self.own_ids).write(st)
+        engines = O.engines
+        if not parked:  # a saved scene is a YADE-side one: without the walls' matrix forces
+            O.engines = [e for e in engines
+                         if not str(getattr(e, "label", "")).startswith(WALL_ENGINE)]
         try:
             yield
         finally:
+            if not parked:
+                O.engines = engines
             for i in self.own_ids:
                 if O.bodies[i] is not None:
                     O.bodies.erase(i)
@@ -347,8 +367,12 @@ class MatrixStepper:
 
     def load(self, path, O) -> None:
         """After ``O.load`` of a checkpoint written with :meth:`in_yade`: bind to the new scene
-        (the discs' state from it) and check it against the stepper's own file."""
-        self.bind(O, take=True)
+        (the discs' state from it; a stepper made on the loaded scene has taken them already)
+        and check it against the stepper's own file."""
+        if self.own_ids and O.bodies[self.own_ids[0]] is not None:
+            self.bind(O, take=True)
+        elif O is not self.O:
+            raise ValueError("matrix stepper: the matrix discs are not in the loaded scene")
         with np.load(path) as f:
             if list(f["ids"]) != self.own_ids:
                 raise ValueError(f"{path}: matrix disc ids differ from the scene's")
