@@ -1,0 +1,152 @@
+"""Equivalence of the two matrix steppers on chapter-7 scenes (issue 15 item 3): every run of
+the list made with ``matrix.stepper: yade_hook`` (every disc in YADE) and ``numba`` (the matrix
+discs outside YADE, coupling/matrix_band.py), same spec, packing and thread count otherwise,
+through the one runner; their time series compared.
+
+    python -m benchmarks.dem.matrix_equivalence --preset smoke \
+        --out docs/results/ch7/matrix_equivalence_smoke.csv
+    python -m benchmarks.dem.matrix_equivalence --preset quick \
+        --runs ch7_rotation/c0.01_d10.s1,... --out docs/results/ch7/matrix_equivalence_quick.csv
+
+Per run (one row): particles, matrix discs outside YADE and the band (YADE discs the matrix law
+acts on); per wall force and for the kinetic energy the largest difference over the run
+relative to the hook run's largest value (``*_max_rel``), and the mean absolute difference over
+the mean absolute value (``*_mean_rel``); the first recorded step where a wall force or the
+kinetic energy differs by more than 1e-6 of its scale (bond breaks and contact changes then
+make the two runs' round-off grow, as between two thread counts); bonds broken by each; wall
+time of each. ``within_1pct``: every wall force and the kinetic energy within 1 % of its scale
+at every record. Runs are kept under ``--work`` and not redone when complete (same spec).
+Jobs: at most ``--jobs`` runs at a time (one thread each).
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import json
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+STEPPERS = ("yade_hook", "numba")
+
+
+def spec_for(scene: str, variant: str, preset: str, stepper: str) -> dict:
+    from workflow import specs
+
+    sp = copy.deepcopy(specs.resolve(specs.load_config(), scene, variant, preset))
+    if stepper != "yade_hook":
+        sp["matrix"] = {**sp.get("matrix", {}), "stepper": stepper}
+    return sp
+
+
+def packing_for(spec: dict, work: Path) -> Path:
+    p = spec["packing"]
+    out = work / "packings" / f"{spec['packing_id']}.npz"
+    if not out.exists():
+        subprocess.run([sys.executable, str(ROOT / "packing/make_packing.py"), "--width",
+                        str(p["width"]), "--height", str(p["height"]), "--r-min", str(p["r_min"]),
+                        "--r-max", str(p["r_max"]), "--seed", str(spec["seed"]), "--out",
+                        str(out)], check=True, capture_output=True, env=dict(os.environ))
+    return out
+
+
+def run_one(spec: dict, packing: Path, out: Path) -> dict:
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "spec.json").write_text(json.dumps(spec))
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "OMP_WAIT_POLICY": "PASSIVE"}
+    r = subprocess.run(["nice", "-n", "10", sys.executable, str(ROOT / "scenes/run_scene.py"),
+                        "--spec", str(out / "spec.json"), "--packing", str(packing), "--out",
+                        str(out), "--threads", "1"], env=env, capture_output=True, text=True)
+    (out / "run.log").write_text(r.stdout + r.stderr)
+    if r.returncode != 0:
+        raise RuntimeError(f"{out}: exit {r.returncode}\n{r.stdout[-2000:]}{r.stderr[-2000:]}")
+    return json.loads((out / "meta.json").read_text())
+
+
+def compare(hook: Path, numba: Path) -> dict:
+    """The row of one run pair (see the module doc)."""
+    a, b = pd.read_csv(hook / "timeseries.csv"), pd.read_csv(numba / "timeseries.csv")
+    if list(a["step"]) != list(b["step"]):
+        raise ValueError(f"{hook} and {numba} recorded different steps")
+    ma, mb = (json.loads((p / "meta.json").read_text()) for p in (hook, numba))
+    cols = [c for c in a.columns if c.endswith("_force")] + ["kinetic_energy"]
+    row = {"steps": int(a["step"].iloc[-1]), "particles": ma["n_particles"]}
+    st = mb.get("matrix_stepper") or {}
+    row["matrix_discs"] = st.get("matrix_discs", 0)
+    row["band_discs"] = st.get("band_discs", 0)
+    first = None
+    ok = True
+    for c in cols:
+        x, y = a[c].to_numpy(), b[c].to_numpy()
+        scale = float(np.abs(x).max())
+        d = np.abs(x - y)
+        rel = d / scale if scale > 0 else d
+        key = "ke" if c == "kinetic_energy" else c.removesuffix("_force")
+        row[f"{key}_max_rel"] = float(rel.max())
+        row[f"{key}_mean_rel"] = float(d.mean() / max(np.abs(x).mean(), 1e-300))
+        ok &= bool(rel.max() <= 0.01)
+        above = np.flatnonzero(rel > 1e-6)
+        if len(above):
+            s = int(a["step"].iloc[above[0]])
+            first = s if first is None else min(first, s)
+    row["first_step_diff_1e-6"] = first if first is not None else ""
+    row["within_1pct"] = ok
+    for tag, ts in (("hook", a), ("numba", b)):
+        row[f"n_broken_{tag}"] = int(ts["n_broken"].iloc[-1])
+        broke = ts.loc[ts["n_broken"] > 0, "step"]
+        row[f"first_break_step_{tag}"] = int(broke.iloc[0]) if len(broke) else ""
+    row["wall_s_hook"] = round(ma["wall_s"], 1)
+    row["wall_s_numba"] = round(mb["wall_s"], 1)
+    n = ma["n_particles"] * ma["steps"]
+    row["us_per_particle_step_hook"] = round(ma["wall_s"] / n * 1e6, 3)
+    row["us_per_particle_step_numba"] = round(mb["wall_s"] / n * 1e6, 3)
+    return row
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--preset", default="smoke")
+    ap.add_argument("--runs", default="", help="scene/variant,... (default: every ch7 scene's "
+                    "first variant at the preset)")
+    ap.add_argument("--work", type=Path, default=ROOT / "results/benchmarks/matrix_equivalence")
+    ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--jobs", type=int, default=2)
+    a = ap.parse_args(argv)
+    from workflow import specs
+
+    cfg = specs.load_config()
+    if a.runs:
+        runs = [tuple(r.split("/", 1)) for r in a.runs.split(",")]
+    else:
+        runs = [(s, specs.preset_variants(cfg, s, a.preset)[0]) for s in cfg["scenes"]
+                if s.startswith("ch7_") and s != "ch7_fidelity"]
+    work = a.work / a.preset
+    jobs = []
+    for scene, variant in runs:
+        for st in STEPPERS:
+            sp = spec_for(scene, variant, a.preset, st)
+            jobs.append((scene, variant, st, sp, packing_for(sp, work)))
+    with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
+        list(pool.map(lambda j: run_one(j[3], j[4], work / j[0] / j[1] / j[2]), jobs))
+    rows = []
+    for scene, variant in runs:
+        base = work / scene / variant
+        rows.append({"scene": scene, "variant": variant, "preset": a.preset,
+                     **compare(base / "yade_hook", base / "numba")})
+        print(rows[-1], flush=True)
+    a.out.parent.mkdir(parents=True, exist_ok=True)
+    pd.DataFrame(rows).to_csv(a.out, index=False)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
