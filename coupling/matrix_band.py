@@ -19,11 +19,15 @@ One step (:meth:`MatrixStepper.step`, in place of ``O.step()``):
    rebuilt when a disc or wall moved more than half the skin), the matrix discs' wall contacts
    (YADE's Box-Sphere geometry and frictionless Cundall-Strack law, reproduced), then YADE's
    leapfrog for the matrix discs (with NewtonIntegrator's damping, if any);
-3. the hand-back: every band disc's pair force by ``O.forces.setPermF`` (as the YADE-side hook
-   does: the same step), and each wall's sum of the matrix discs' contact forces through a
-   ``ForceEngine`` placed before NewtonIntegrator (so it appears in ``O.forces.f`` of the
-   wall: the force-controlled walls move under it and the recorder reads it, with nothing
-   changed in the controllers);
+3. the hand-back: every band disc's pair force, as a velocity kick v += dt F / m written in
+   its State in memory by a ``PyRunner`` between the InteractionLoop and NewtonIntegrator
+   (:mod:`yade_scripts.raw_state`: the same update as a permanent force, to round-off), or by
+   ``O.forces.setPermF`` (as the YADE-side hook does) where the force must show in
+   ``O.forces`` (discs of a boundary row, whose forces the controllers and the recorder read),
+   where NewtonIntegrator damps forces, or where the memory path is refused; each wall's sum of
+   the matrix discs' contact forces goes through a ``ForceEngine`` placed before
+   NewtonIntegrator (so it appears in ``O.forces.f`` of the wall: the force-controlled walls
+   move under it and the recorder reads it, with nothing changed in the controllers);
 4. ``O.step()``.
 
 Every pair force is evaluated from both of its discs and the two results are exact negatives
@@ -54,8 +58,12 @@ from yade_scripts.hooks import BulkState
 # (NEWTON_MASK) excludes it and it has no bound, so YADE neither moves nor collides it
 PARKED_MASK = 0b1000
 NEWTON_MASK = 0b0111
-WALL_ENGINE = "matrix_wall_force_"  # label prefix of the walls' ForceEngines
+ENGINE = "matrix_band_"  # label prefix of the stepper's engines (walls' ForceEngines, kick)
+WALL_ENGINE = ENGINE + "wall_"
+KICK_ENGINE = ENGINE + "kick"
+KICK_CALL = "_matrix_band_kick"  # name of the kick in __main__ (the PyRunner's namespace)
 PHASES = ("exchange", "numba", "lists", "yade")
+VERIFY_EVERY = 1000  # steps between checks of the memory reads against the API
 
 
 def _fires(e, it: int) -> bool:
@@ -93,11 +101,15 @@ class MatrixStepper:
             force.
         skin: neighbour-list skin (length): lists are rebuilt when a disc (or a wall) moved
             more than skin / 2 since the last build.
+        api_ids: band discs whose force must show in ``O.forces`` (boundary rows): always by
+            ``setPermF``.
+        raw: the band's state read and its forces handed back in memory
+            (:mod:`yade_scripts.raw_state`) where allowed; False: the API for everything.
     """
 
     def __init__(self, O, own_ids, band_ids, wall_ids, k: float, alpha: float,
                  cutoff: float = 1.0, double=None, dash_half: bool = False,
-                 skin: float = 0.05):
+                 skin: float = 0.05, api_ids=(), raw: bool = True):
         import numba
 
         self.own_ids = [int(i) for i in own_ids]
@@ -133,13 +145,16 @@ class MatrixStepper:
         self.n_wc = 0
         self.chunk_max = np.zeros(64)
         self.nlist = ms.NeighbourList(n)
-        self.out3 = np.zeros((self.n_band, 3))
         self.timers = dict.fromkeys(PHASES, 0.0)
         self.steps = 0
         self.n_contacts = 0
         self.disp = float("inf")  # largest displacement since the last list build
         self._bodies = {}  # id -> the Python Body of an own disc (kept to put it back)
         self._own_state = np.zeros((self.n_own, 13))
+        self.api_ids = {int(i) for i in api_ids}
+        self.use_raw = bool(raw)
+        self.raw = None
+        self.raw_reason = "not bound"
         self.bind(O, take=True)
 
     # ------------------------------------------------------------------ binding to YADE
@@ -170,6 +185,7 @@ class MatrixStepper:
                                  f"(body {i} differs)")
         for r, i in enumerate(self.band_ids):
             self.rad[self.n_own + r] = bodies[i].shape.radius
+        self.band_mass = np.array([bodies[i].state.mass for i in self.band_ids])
         self.band = BulkState(O, self.band_ids)
         self.wall_bulk = BulkState(O, self.wall_ids)
         for w, i in enumerate(self.wall_ids):
@@ -182,6 +198,7 @@ class MatrixStepper:
             self.wall_poisson[w] = b.material.poisson
         self.setPermF = O.forces.setPermF
         self._engines(O)
+        self._bind_raw(O)
         if take:
             self._bodies = {i: bodies[i] for i in self.own_ids}
             for i in self.own_ids:
@@ -189,16 +206,63 @@ class MatrixStepper:
         self._read_band()
         self.disp = float("inf")  # lists are built afresh on every bind
 
+    def _bind_raw(self, O) -> None:
+        """The memory path for the band (reads, and kicks for the discs it may kick), or the
+        API with the reason in ``raw_reason``."""
+        from yade_scripts import raw_state
+
+        self.raw = None
+        kick = [k for k, i in enumerate(self.band_ids) if i not in self.api_ids]
+        if not self.use_raw:
+            self.raw_reason = "disabled (matrix.raw_exchange: false)"
+        elif self.damping != 0.0:
+            self.raw_reason = "NewtonIntegrator damping != 0 (it damps forces, not kicks)"
+        elif not self.band_ids:
+            self.raw_reason = "no band"
+        else:
+            self.raw, why = raw_state.bind([O.bodies[i].state for i in self.band_ids])
+            self.raw_reason = why or "raw"
+        if self.raw is None:
+            kick = []
+        blocked = [O.bodies[self.band_ids[k]].state.blockedDOFs for k in kick]
+        self._free = np.ones((self.n_band, 2), bool)
+        for k, b in zip(kick, blocked, strict=True):
+            self._free[k] = ("x" not in b, "y" not in b)
+        self._kick_idx = np.array([k for k in kick if self._free[k].any()], np.int64)
+        kicked = set(self._kick_idx.tolist())
+        self._api_rows = np.array([k for k in range(self.n_band) if k not in kicked], np.int64)
+        self._api_ids = [self.band_ids[k] for k in self._api_rows]
+        self._api_out = np.zeros((len(self._api_rows), 3))
+        for k in self._kick_idx:  # a permanent force left from an API hand-back would double
+            self.setPermF(self.band_ids[int(k)], (0.0, 0.0, 0.0))
+        import __main__
+
+        setattr(__main__, KICK_CALL, self._kick)
+
+    def kicked_rows(self) -> np.ndarray:
+        """Band rows (indices into ``band_ids``) whose pair force is handed back as a velocity
+        kick (not in ``O.forces``)."""
+        return self._kick_idx
+
+    def _kick(self) -> None:
+        """The PyRunner's call, inside the step: the band discs' kicks."""
+        if self.raw is not None and len(self._kick_idx):
+            self.raw.kick(self._free, self._kick_idx, self.force, self.n_own, self.band_mass,
+                          self.O.dt)
+
     def _engines(self, O) -> None:
         engines = [e for e in O.engines if not str(getattr(e, "label", "")).startswith(
-            WALL_ENGINE)]
+            ENGINE)]
         newton = [k for k, e in enumerate(engines) if type(e).__name__ == "NewtonIntegrator"]
         if len(newton) != 1:
             raise ValueError("matrix stepper: the scene needs exactly one NewtonIntegrator")
-        from yade.wrapper import ForceEngine
+        from yade.wrapper import ForceEngine, PyRunner
 
         self.force_engines = [ForceEngine(ids=[i], force=(0.0, 0.0, 0.0),
                                           label=f"{WALL_ENGINE}{i}") for i in self.wall_ids]
+        # the kick: after the InteractionLoop (it reads v_{n-1/2}), before NewtonIntegrator
+        kick = PyRunner(command=f"{KICK_CALL}()", iterPeriod=1, initRun=True,
+                        label=KICK_ENGINE)
         k = newton[0]
         self.newton = engines[k]
         self.newton.mask = NEWTON_MASK
@@ -206,7 +270,7 @@ class MatrixStepper:
             if b is not None and not b.groupMask & NEWTON_MASK:
                 raise ValueError(f"body {b.id} has group mask {b.groupMask}: NewtonIntegrator's "
                                  f"mask {NEWTON_MASK} would not move it")
-        O.engines = engines[:k] + self.force_engines + engines[k:]
+        O.engines = engines[:k] + self.force_engines + [kick] + engines[k:]
         self.damping = float(self.newton.damping)
         self.gravity = tuple(self.newton.gravity)
         if any(self.gravity):
@@ -218,7 +282,9 @@ class MatrixStepper:
         """Bulk read of the band discs and the walls; returns the band discs' largest
         displacement since the last list build."""
         d = 0.0
-        if self.n_band:
+        if self.raw is not None:
+            d = self.raw.read(self.n_own, self.pos, self.vel, self.pos_ref)
+        elif self.n_band:
             d = ms.load_rows(self.band.read(), self.n_own, self.pos, self.vel, self.pos_ref)
         if self.wall_ids:
             ms.load_walls(self.wall_bulk.read(), self.walls)
@@ -260,15 +326,23 @@ class MatrixStepper:
     def step(self) -> None:
         """One step of the coupled scene (replaces ``O.step()``)."""
         O = self.O
+        if self.raw is not None and self.steps % VERIFY_EVERY == 0:
+            why = self.raw.verify()
+            if why:
+                print(f"[matrix] step {self.steps}: {why}; the band through the API from now "
+                      "on", flush=True)
+                self.use_raw = False
+                self._bind_raw(O)
+                self.raw_reason = f"step {self.steps}: {why}"
         t0 = time.perf_counter()
         self.disp = max(self.disp, self._read_band())
         t1 = time.perf_counter()
         self.forces()
         t2 = time.perf_counter()
-        if self.n_band:
-            self.out3[:, 0:2] = self.force[self.n_own:]
-            it = iter(self.out3.ravel().tolist())
-            deque(map(self.setPermF, self.band_ids, zip(it, it, it, strict=True)), 0)
+        if len(self._api_rows):
+            self._api_out[:, 0:2] = self.force[self.n_own + self._api_rows]
+            it = iter(self._api_out.ravel().tolist())
+            deque(map(self.setPermF, self._api_ids, zip(it, it, it, strict=True)), 0)
         for fe, (fx, fy) in zip(self.force_engines, self.wall_force.tolist(), strict=True):
             fe.force = (fx, fy, 0.0)
         t3 = time.perf_counter()
@@ -331,7 +405,7 @@ class MatrixStepper:
         engines = O.engines
         if not parked:  # a saved scene is a YADE-side one: without the walls' matrix forces
             O.engines = [e for e in engines
-                         if not str(getattr(e, "label", "")).startswith(WALL_ENGINE)]
+                         if not str(getattr(e, "label", "")).startswith(ENGINE)]
         try:
             yield
         finally:
@@ -390,4 +464,5 @@ class MatrixStepper:
             "kind": "numba", "matrix_discs": self.n_own, "band_discs": self.n_band,
             "walls": len(self.wall_ids), "threads": self.threads, "skin": self.skin,
             "list_builds": self.nlist.builds, "steps": self.steps,
+            "exchange": self.raw_reason, "kicked_discs": int(len(self._kick_idx)),
             "cost_ms_per_step": {k: 1e3 * v / n for k, v in self.timers.items()}}}

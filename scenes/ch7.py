@@ -307,10 +307,14 @@ def stepper_boudinage_pure_shear(spec, info, O):
     mine = set(own)
     band = [i for i in ids if i not in mine]
     walls = [int(w[0]) for w in info["walls"].values()]
-    skin = float(spec.get("matrix", {}).get("skin", 0.5)) * spec["packing"]["r_min"]
+    mb = spec.get("matrix", {})
+    skin = float(mb.get("skin", 0.5)) * spec["packing"]["r_min"]
+    # boundary rows: their forces are read from O.forces (controllers, recorder)
+    rows = [int(i) for r in (info.get("rows") or {}).values() for i in r]
     return MatrixStepper(O, own, band, walls, m["stiffness"], m["viscosity"],
                          m.get("cutoff", 1.0), double=[flag[i] for i in own + band],
-                         dash_half=m.get("dash_half", False), skin=skin)
+                         dash_half=m.get("dash_half", False), skin=skin, api_ids=rows,
+                         raw=mb.get("raw_exchange", True))
 
 
 def hooks_boudinage_pure_shear(spec, info, O) -> list:

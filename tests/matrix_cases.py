@@ -56,7 +56,7 @@ def _states(ids):
     return np.array(out).reshape(-1, 4)
 
 
-def _run(build, steps: int, damping: float, double=None):
+def _run(build, steps: int, damping: float, double=None, raw: bool = True):
     """Build the scene twice and step it both ways. ``build()`` returns (own, band, walls,
     controllers); returns per path the forces on own discs, band discs and walls and the
     states of every disc and wall, one row per step."""
@@ -74,7 +74,7 @@ def _run(build, steps: int, damping: float, double=None):
             hook = hk.ViscousMatrixHook(O, ids, K, ALPHA, 1.0, double=dbl)
         else:
             stepper = MatrixStepper(O, own, band, walls, K, ALPHA, 1.0, double=dbl,
-                                    skin=0.02)
+                                    skin=0.02, raw=raw)
         f_own, f_band, f_wall, st, st_w = [], [], [], [], []
         for k in range(steps):
             for c in ctrls:
@@ -89,7 +89,12 @@ def _run(build, steps: int, damping: float, double=None):
                 f_own.append(stepper.force[: len(own)].copy())
                 mine = np.hstack([stepper.pos, stepper.vel])[: len(own)]
                 st.append(np.vstack([mine, _states(band)]) if band else mine)
-            f_band.append(_forces(band))
+            fb = _forces(band)
+            if stepper is not None and len(stepper.kicked_rows()):
+                # kicked discs get their pair force as a velocity kick, not in O.forces
+                k = stepper.kicked_rows()
+                fb[k] += stepper.force[len(own) + k]
+            f_band.append(fb)
             f_wall.append(_forces(walls))
             st_w.append(_states(walls))
         out[path] = {"f_own": np.array(f_own), "f_band": np.array(f_band),
@@ -157,7 +162,7 @@ def case_wall(damping: float = 0.0):
     return _compare(_run(build, 600, damping))
 
 
-def case_band(damping: float = 0.0):
+def case_band(damping: float = 0.0, raw: float = 1.0):
     """The interface: two matrix discs (stepped outside YADE) and three bonded layer discs (in
     YADE: bonds, their own integration) with matrix-layer pairs across the band and
     layer-layer pairs doubled, all with relative velocities: the forces on both sides of the
@@ -175,7 +180,8 @@ def case_band(damping: float = 0.0):
         O.dt = 0.02
         return own, lay, [], []
 
-    return _compare(_run(build, 400, damping, double=[False, False, True, True, True]))
+    return _compare(_run(build, 400, damping, double=[False, False, True, True, True],
+                         raw=bool(raw)))
 
 
 if __name__ == "__main__":

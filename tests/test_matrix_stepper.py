@@ -138,13 +138,18 @@ def test_one_disc_on_walls_same_as_the_yade_path(damping):
 
 
 @pytest.mark.yade
-def test_band_crossing_same_forces_and_motion_as_the_yade_path():
-    """Matrix discs (numba) against bonded layer discs (YADE): forces on both sides of the band,
-    doubled layer-layer pairs, YADE's bonds, every disc's motion."""
-    res = _case("band")
+@pytest.mark.parametrize("raw", [1, 0])
+def test_band_crossing_same_forces_and_motion_as_the_yade_path(raw):
+    """Matrix discs (numba) against bonded layer discs (YADE): forces on both sides of the band
+    (handed back as kicks in memory, or by setPermF), doubled layer-layer pairs, YADE's bonds,
+    every disc's motion."""
+    res = _case("band", 0.0, raw)
     _same(res)
     assert res["f_band"]["scale"] > 0.01 and res["f_own"]["scale"] > 0.01
     assert res["bonds"][0] == res["bonds"][1] >= 1
+    st = res["meta"]["matrix_stepper"]
+    assert (st["exchange"], st["kicked_discs"]) == (("raw", 3) if raw else
+                                                    ("disabled (matrix.raw_exchange: false)", 0))
 
 
 def _smoke_spec(stepper: str, **run) -> dict:

@@ -307,3 +307,9 @@ $defs:
               interface (the YADE discs the matrix law acts on, the walls) exchanged each step
           skin: {type: number, exclusiveMinimum: 0, maximum: 5,
                  description: "numba stepper: neighbour-list skin / packing.r_min (default 0.5)"}
+          raw_exchange:
+            type: boolean
+            description: >
+              numba stepper: the interface discs' state read and their forces handed back in
+              YADE's memory (default true, yade_scripts/raw_state.py); false: through YADE's
+              API (bulk state read, setPermF)
