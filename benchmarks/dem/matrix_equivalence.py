@@ -17,6 +17,11 @@ make the two runs' round-off grow, as between two thread counts); bonds broken b
 time of each. ``within_1pct``: every wall force and the kinetic energy within 1 % of its scale
 at every record. Runs are kept under ``--work`` and not redone when complete (same spec).
 Jobs: at most ``--jobs`` runs at a time (one thread each).
+
+``--reference DIR``: take the yade_hook runs from ``DIR/<scene>/<variant>`` (a workflow's
+``results/runs/<preset>``) instead of running them, where their meta.json is complete and its
+``spec_hash`` is the hash of the spec this script would run (same spec, same packing seed);
+the hook runs' commit is then theirs (``hook_commit`` column).
 """
 
 from __future__ import annotations
@@ -120,7 +125,10 @@ def main(argv=None) -> int:
     ap.add_argument("--work", type=Path, default=ROOT / "results/benchmarks/matrix_equivalence")
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--reference", type=Path, default=None,
+                    help="existing yade_hook runs: DIR/<scene>/<variant> (same spec hash)")
     a = ap.parse_args(argv)
+    from scenes.run_scene import spec_hash
     from workflow import specs
 
     cfg = specs.load_config()
@@ -130,18 +138,27 @@ def main(argv=None) -> int:
         runs = [(s, specs.preset_variants(cfg, s, a.preset)[0]) for s in cfg["scenes"]
                 if s.startswith("ch7_") and s != "ch7_fidelity"]
     work = a.work / a.preset
-    jobs = []
+    jobs, hook_dir = [], {}
     for scene, variant in runs:
         for st in STEPPERS:
             sp = spec_for(scene, variant, a.preset, st)
+            ref = a.reference / scene / variant if a.reference else None
+            if st == "yade_hook" and ref is not None and (ref / "meta.json").exists():
+                m = json.loads((ref / "meta.json").read_text())
+                if m.get("status") == "completed" and m.get("spec_hash") == spec_hash(sp):
+                    hook_dir[(scene, variant)] = ref
+                    continue
             jobs.append((scene, variant, st, sp, packing_for(sp, work)))
     with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
         list(pool.map(lambda j: run_one(j[3], j[4], work / j[0] / j[1] / j[2]), jobs))
     rows = []
     for scene, variant in runs:
         base = work / scene / variant
+        hook = hook_dir.get((scene, variant), base / "yade_hook")
+        commit = json.loads((hook / "meta.json").read_text()).get("git_commit", "")
         rows.append({"scene": scene, "variant": variant, "preset": a.preset,
-                     **compare(base / "yade_hook", base / "numba")})
+                     **compare(hook, base / "numba"), "hook_run": str(hook),
+                     "hook_commit": commit[:8]})
         print(rows[-1], flush=True)
     a.out.parent.mkdir(parents=True, exist_ok=True)
     pd.DataFrame(rows).to_csv(a.out, index=False)
