@@ -60,6 +60,7 @@ include: "workflow/rules/ch7.smk"
 include: "workflow/rules/ch8.smk"
 include: "workflow/rules/bench_sph.smk"
 include: "workflow/rules/bench_esys.smk"
+include: "workflow/rules/bench_matrix.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/stability.smk"
 
