@@ -287,8 +287,26 @@ def wall_candidates(pos, rad, n_own, walls, ext, skin, wc_disc, wc_wall):
     short."""
     m = 0
     nw = walls.shape[0]
+    # each wall's axis-aligned bounding box, grown by the largest reach: a cheap first test
+    lo = np.empty((nw, 2))
+    hi = np.empty((nw, 2))
+    reach = skin
+    for i in range(n_own):
+        reach = max(reach, rad[i] + skin)
+    for w in range(nw):
+        r00, r01, r02, r10, r11, r12, _a, _b, _c = _rotation(walls[w, 3], walls[w, 4],
+                                                             walls[w, 5], walls[w, 6])
+        hx = abs(r00) * ext[w, 0] + abs(r01) * ext[w, 1] + abs(r02) * ext[w, 2]
+        hy = abs(r10) * ext[w, 0] + abs(r11) * ext[w, 1] + abs(r12) * ext[w, 2]
+        lo[w, 0] = walls[w, 0] - hx - 2.0 * reach
+        hi[w, 0] = walls[w, 0] + hx + 2.0 * reach
+        lo[w, 1] = walls[w, 1] - hy - 2.0 * reach
+        hi[w, 1] = walls[w, 1] + hy + 2.0 * reach
     for i in range(n_own):
         for w in range(nw):
+            if (pos[i, 0] < lo[w, 0] or pos[i, 0] > hi[w, 0] or pos[i, 1] < lo[w, 1]
+                    or pos[i, 1] > hi[w, 1]):
+                continue
             inside, dist, _pen, _nx, _ny, _nz = box_sphere(walls[w], ext[w], pos[i, 0],
                                                            pos[i, 1], 0.0, rad[i])
             if inside or dist < rad[i] + skin:

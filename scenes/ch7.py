@@ -308,7 +308,7 @@ def stepper_boudinage_pure_shear(spec, info, O):
     band = [i for i in ids if i not in mine]
     walls = [int(w[0]) for w in info["walls"].values()]
     mb = spec.get("matrix", {})
-    skin = float(mb.get("skin", 0.5)) * spec["packing"]["r_min"]
+    skin = float(mb.get("skin", 1.5)) * spec["packing"]["r_min"]
     # boundary rows: their forces are read from O.forces (controllers, recorder)
     rows = [int(i) for r in (info.get("rows") or {}).values() for i in r]
     return MatrixStepper(O, own, band, walls, m["stiffness"], m["viscosity"],
@@ -348,7 +348,7 @@ def check_stepper(spec: dict, where: str) -> None:
     st = mb.get("stepper", "yade_hook")
     if st not in STEPPERS:
         raise ConfigError(f"{where}: matrix.stepper = {st!r}: allowed {list(STEPPERS)}")
-    if not mb.get("skin", 0.5) > 0:
+    if not mb.get("skin", 1.5) > 0:
         raise ConfigError(f"{where}: matrix.skin = {mb.get('skin')!r}: allowed > 0 (neighbour-"
                           "list skin as a fraction of packing.r_min)")
 

@@ -306,7 +306,7 @@ $defs:
               per-step hook; numba = the matrix discs stepped in numba outside YADE, only the
               interface (the YADE discs the matrix law acts on, the walls) exchanged each step
           skin: {type: number, exclusiveMinimum: 0, maximum: 5,
-                 description: "numba stepper: neighbour-list skin / packing.r_min (default 0.5)"}
+                 description: "numba stepper: neighbour-list skin / packing.r_min (default 1.5)"}
           raw_exchange:
             type: boolean
             description: >
