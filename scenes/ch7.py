@@ -22,6 +22,12 @@
   doubles layer-matrix pairs; our kernel doubles only pairs whose both discs are flagged.
   YADE computes no matrix-matrix and no matrix-layer interaction (group masks below), only
   layer-layer bonds/contacts and disc-wall contacts;
+* ``matrix.stepper`` (default ``yade_hook``: every disc a YADE body, the matrix forces written
+  by the hook each step): ``numba`` steps the quasi-viscous matrix discs in numba outside YADE
+  (:class:`coupling.matrix_band.MatrixStepper`): YADE keeps the layer, the walls and every
+  disc a boundary controller drives; only the interface (the YADE discs the matrix law acts
+  on, the walls) is exchanged each step; every disc still appears in snapshots, VTK and the
+  time series (:func:`stepper_boudinage_pure_shear`, also the chapter-8 family's);
 * rotational damping ``material.rot_damping`` (thesis 0.01) on all discs
   (:class:`yade_scripts.hooks.RotationalDamping`); NewtonIntegrator damping 0;
 * walls (YADE boxes, frictionless, repulsive): left and right displacement-controlled, moving

@@ -13,10 +13,18 @@ acts on); per wall force and for the kinetic energy the largest difference over 
 relative to the hook run's largest value (``*_max_rel``), and the mean absolute difference over
 the mean absolute value (``*_mean_rel``); the first recorded step where a wall force or the
 kinetic energy differs by more than 1e-6 of its scale (bond breaks and contact changes then
-make the two runs' round-off grow, as between two thread counts); bonds broken by each; wall
-time of each. ``within_1pct``: every wall force and the kinetic energy within 1 % of its scale
+make the two runs' round-off grow, as between two thread counts); bonds broken by each (``_a``,
+``_b``: the pair's first and second configuration); wall time of each (a loaded machine's:
+indicative only). ``within_1pct``: every wall force and the kinetic energy within 1 % of its scale
 at every record. Runs are kept under ``--work`` and not redone when complete (same spec).
 Jobs: at most ``--jobs`` runs at a time (one thread each).
+
+``--pair A,B`` (default ``yade_hook,numba``): the two configurations compared, each
+``stepper[:api][@threads]`` (``numba:api``: the band through YADE's API, not memory;
+``@2``: two threads): a pair that differs only in round-off (``yade_hook,yade_hook@2``,
+``numba,numba:api``) is the control that shows how far round-off alone carries two runs apart.
+``*_smooth_max_rel``: as ``*_max_rel`` after a running mean over ``--smooth`` records (the
+wall forces of the side walls are contact noise).
 
 ``--reference DIR``: take the yade_hook runs from ``DIR/<scene>/<variant>`` (a workflow's
 ``results/runs/<preset>``) instead of running them, where their meta.json is complete and its
@@ -44,12 +52,24 @@ sys.path.insert(0, str(ROOT))
 STEPPERS = ("yade_hook", "numba")
 
 
-def spec_for(scene: str, variant: str, preset: str, stepper: str) -> dict:
+def parse_config(label: str) -> tuple[str, bool, int]:
+    """``stepper[:api][@threads]`` -> (stepper, memory exchange, threads)."""
+    name, _, th = label.partition("@")
+    stepper, _, api = name.partition(":")
+    if stepper not in STEPPERS or api not in ("", "api"):
+        raise ValueError(f"--pair: {label!r} is not stepper[:api][@threads]")
+    return stepper, api != "api", int(th or 1)
+
+
+def spec_for(scene: str, variant: str, preset: str, config: str) -> dict:
     from workflow import specs
 
+    stepper, raw, _ = parse_config(config)
     sp = copy.deepcopy(specs.resolve(specs.load_config(), scene, variant, preset))
     if stepper != "yade_hook":
         sp["matrix"] = {**sp.get("matrix", {}), "stepper": stepper}
+        if not raw:
+            sp["matrix"]["raw_exchange"] = False
     return sp
 
 
@@ -64,21 +84,23 @@ def packing_for(spec: dict, work: Path) -> Path:
     return out
 
 
-def run_one(spec: dict, packing: Path, out: Path) -> dict:
+def run_one(spec: dict, packing: Path, out: Path, threads: int = 1) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     (out / "spec.json").write_text(json.dumps(spec))
-    env = {**os.environ, "OMP_NUM_THREADS": "1", "OMP_WAIT_POLICY": "PASSIVE"}
+    env = {**os.environ, "OMP_NUM_THREADS": str(threads), "OMP_WAIT_POLICY": "PASSIVE"}
     r = subprocess.run(["nice", "-n", "10", sys.executable, str(ROOT / "scenes/run_scene.py"),
                         "--spec", str(out / "spec.json"), "--packing", str(packing), "--out",
-                        str(out), "--threads", "1"], env=env, capture_output=True, text=True)
+                        str(out), "--threads", str(threads)], env=env, capture_output=True,
+                       text=True)
     (out / "run.log").write_text(r.stdout + r.stderr)
     if r.returncode != 0:
         raise RuntimeError(f"{out}: exit {r.returncode}\n{r.stdout[-2000:]}{r.stderr[-2000:]}")
     return json.loads((out / "meta.json").read_text())
 
 
-def compare(hook: Path, numba: Path) -> dict:
-    """The row of one run pair (see the module doc)."""
+def compare(hook: Path, numba: Path, smooth: int = 10) -> dict:
+    """The row of one run pair (see the module doc): ``hook`` the reference (A), ``numba`` the
+    other (B)."""
     a, b = pd.read_csv(hook / "timeseries.csv"), pd.read_csv(numba / "timeseries.csv")
     if list(a["step"]) != list(b["step"]):
         raise ValueError(f"{hook} and {numba} recorded different steps")
@@ -98,6 +120,10 @@ def compare(hook: Path, numba: Path) -> dict:
         key = "ke" if c == "kinetic_energy" else c.removesuffix("_force")
         row[f"{key}_max_rel"] = float(rel.max())
         row[f"{key}_mean_rel"] = float(d.mean() / max(np.abs(x).mean(), 1e-300))
+        xs = pd.Series(x).rolling(smooth, min_periods=1).mean().to_numpy()
+        ys = pd.Series(y).rolling(smooth, min_periods=1).mean().to_numpy()
+        row[f"{key}_smooth_max_rel"] = float(np.abs(xs - ys).max() / scale) if scale > 0 \
+            else 0.0
         ok &= bool(rel.max() <= 0.01)
         above = np.flatnonzero(rel > 1e-6)
         if len(above):
@@ -105,15 +131,12 @@ def compare(hook: Path, numba: Path) -> dict:
             first = s if first is None else min(first, s)
     row["first_step_diff_1e-6"] = first if first is not None else ""
     row["within_1pct"] = ok
-    for tag, ts in (("hook", a), ("numba", b)):
+    for tag, ts in (("a", a), ("b", b)):
         row[f"n_broken_{tag}"] = int(ts["n_broken"].iloc[-1])
         broke = ts.loc[ts["n_broken"] > 0, "step"]
         row[f"first_break_step_{tag}"] = int(broke.iloc[0]) if len(broke) else ""
-    row["wall_s_hook"] = round(ma["wall_s"], 1)
-    row["wall_s_numba"] = round(mb["wall_s"], 1)
-    n = ma["n_particles"] * ma["steps"]
-    row["us_per_particle_step_hook"] = round(ma["wall_s"] / n * 1e6, 3)
-    row["us_per_particle_step_numba"] = round(mb["wall_s"] / n * 1e6, 3)
+    row["wall_s_a"] = round(ma["wall_s"], 1)
+    row["wall_s_b"] = round(mb["wall_s"], 1)
     return row
 
 
@@ -127,6 +150,9 @@ def main(argv=None) -> int:
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--reference", type=Path, default=None,
                     help="existing yade_hook runs: DIR/<scene>/<variant> (same spec hash)")
+    ap.add_argument("--pair", default="yade_hook,numba",
+                    help="the two configurations, stepper[:api][@threads] each")
+    ap.add_argument("--smooth", type=int, default=10, help="records of the running mean")
     a = ap.parse_args(argv)
     from scenes.run_scene import spec_hash
     from workflow import specs
@@ -138,27 +164,31 @@ def main(argv=None) -> int:
         runs = [(s, specs.preset_variants(cfg, s, a.preset)[0]) for s in cfg["scenes"]
                 if s.startswith("ch7_") and s != "ch7_fidelity"]
     work = a.work / a.preset
+    pair = a.pair.split(",")
+    if len(pair) != 2:
+        raise SystemExit("--pair: two configurations")
     jobs, hook_dir = [], {}
     for scene, variant in runs:
-        for st in STEPPERS:
-            sp = spec_for(scene, variant, a.preset, st)
+        for conf in pair:
+            sp = spec_for(scene, variant, a.preset, conf)
             ref = a.reference / scene / variant if a.reference else None
-            if st == "yade_hook" and ref is not None and (ref / "meta.json").exists():
+            if conf == "yade_hook" and ref is not None and (ref / "meta.json").exists():
                 m = json.loads((ref / "meta.json").read_text())
                 if m.get("status") == "completed" and m.get("spec_hash") == spec_hash(sp):
                     hook_dir[(scene, variant)] = ref
                     continue
-            jobs.append((scene, variant, st, sp, packing_for(sp, work)))
+            jobs.append((scene, variant, conf, sp, packing_for(sp, work)))
     with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
-        list(pool.map(lambda j: run_one(j[3], j[4], work / j[0] / j[1] / j[2]), jobs))
+        list(pool.map(lambda j: run_one(j[3], j[4], work / j[0] / j[1] / j[2],
+                                        parse_config(j[2])[2]), jobs))
     rows = []
     for scene, variant in runs:
         base = work / scene / variant
-        hook = hook_dir.get((scene, variant), base / "yade_hook")
-        commit = json.loads((hook / "meta.json").read_text()).get("git_commit", "")
-        rows.append({"scene": scene, "variant": variant, "preset": a.preset,
-                     **compare(hook, base / "numba"), "hook_run": str(hook),
-                     "hook_commit": commit[:8]})
+        first = hook_dir.get((scene, variant), base / pair[0])
+        commit = json.loads((first / "meta.json").read_text()).get("git_commit", "")
+        rows.append({"scene": scene, "variant": variant, "preset": a.preset, "a": pair[0],
+                     "b": pair[1], **compare(first, base / pair[1], a.smooth),
+                     "hook_run": str(first), "hook_commit": commit[:8]})
         print(rows[-1], flush=True)
     a.out.parent.mkdir(parents=True, exist_ok=True)
     pd.DataFrame(rows).to_csv(a.out, index=False)
