@@ -24,7 +24,8 @@ Jobs: at most ``--jobs`` runs at a time (one thread each).
 ``@2``: two threads): a pair that differs only in round-off (``yade_hook,yade_hook@2``,
 ``numba,numba:api``) is the control that shows how far round-off alone carries two runs apart.
 ``*_smooth_max_rel``: as ``*_max_rel`` after a running mean over ``--smooth`` records (the
-wall forces of the side walls are contact noise).
+wall forces of the side walls are contact noise). ``<quantity>_a``, ``_b``: the per-run
+quantities of the chapter-7 claims (:data:`SUMMARY`, ``analysis.boudinage.run_summary``).
 
 ``--reference DIR``: take the yade_hook runs from ``DIR/<scene>/<variant>`` (a workflow's
 ``results/runs/<preset>``) instead of running them, where their meta.json is complete and its
@@ -98,6 +99,21 @@ def run_one(spec: dict, packing: Path, out: Path, threads: int = 1) -> dict:
     return json.loads((out / "meta.json").read_text())
 
 
+# the chapter-7 run summary's quantities the claims use (analysis/boudinage.py run_summary)
+SUMMARY = ("structure", "n_blocks", "block_length_mean", "first_fracture_strain",
+           "mean_angle_to_layer_normals", "frac_tensile", "rotation_mean_sign", "s1_tail")
+
+
+def summary(run: Path) -> dict:
+    """The claims' per-run quantities of a finished ch. 7 run."""
+    from analysis.boudinage import run_summary
+    from analysis.run_io import load_events, load_snapshots, load_timeseries
+
+    spec = json.loads((run / "meta.json").read_text())["spec"]
+    s = run_summary(spec, load_timeseries(run), load_events(run), load_snapshots(run))[0]
+    return {k: s.get(k) for k in SUMMARY}
+
+
 def compare(hook: Path, numba: Path, smooth: int = 10) -> dict:
     """The row of one run pair (see the module doc): ``hook`` the reference (A), ``numba`` the
     other (B)."""
@@ -135,6 +151,10 @@ def compare(hook: Path, numba: Path, smooth: int = 10) -> dict:
         row[f"n_broken_{tag}"] = int(ts["n_broken"].iloc[-1])
         broke = ts.loc[ts["n_broken"] > 0, "step"]
         row[f"first_break_step_{tag}"] = int(broke.iloc[0]) if len(broke) else ""
+    if ma["spec"].get("family") == "boudinage_pure_shear":
+        sa, sb = summary(hook), summary(numba)
+        for k in SUMMARY:
+            row[f"{k}_a"], row[f"{k}_b"] = sa[k], sb[k]
     row["wall_s_a"] = round(ma["wall_s"], 1)
     row["wall_s_b"] = round(mb["wall_s"], 1)
     return row
