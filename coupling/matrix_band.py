@@ -156,6 +156,7 @@ class MatrixStepper:
         self.raw = None
         self.raw_reason = "not bound"
         self.bind(O, take=True)
+        self._permute(*self._spatial_order())
 
     # ------------------------------------------------------------------ binding to YADE
     def bind(self, O, take: bool = True) -> None:
@@ -205,6 +206,36 @@ class MatrixStepper:
                 bodies.erase(i)
         self._read_band()
         self.disp = float("inf")  # lists are built afresh on every bind
+
+    def _spatial_order(self) -> tuple[np.ndarray, np.ndarray]:
+        """Permutations of the own and the band rows into columns of cells (x, then y): the
+        pair loop then reads its neighbours from nearby memory (the packings' order is
+        random)."""
+        cs = 2.0 * float(self.rad.max()) if self.n else 1.0
+
+        def order(p):
+            return np.lexsort((p[:, 1], np.floor(p[:, 0] / cs))) if len(p) else \
+                np.zeros(0, np.int64)
+
+        return order(self.pos[: self.n_own]), order(self.pos[self.n_own:])
+
+    def _permute(self, own_perm, band_perm) -> None:
+        """Reorder the own rows by ``own_perm`` and the band rows by ``band_perm`` (the row
+        order sets only the order of the sums: a resumed run takes the saved order,
+        :meth:`load`); the lists are rebuilt at the next step."""
+        own_perm = np.asarray(own_perm, np.int64)
+        band_perm = np.asarray(band_perm, np.int64)
+        rows = np.concatenate([own_perm, self.n_own + band_perm])
+        self.own_ids = [self.own_ids[k] for k in own_perm]
+        self.band_ids = [self.band_ids[k] for k in band_perm]
+        for name in ("double", "pos", "vel", "rad"):
+            setattr(self, name, np.ascontiguousarray(getattr(self, name)[rows]))
+        self.mass = np.ascontiguousarray(self.mass[own_perm])
+        self._own_state = np.ascontiguousarray(self._own_state[own_perm])
+        self.band_mass = np.ascontiguousarray(self.band_mass[band_perm])
+        self.band = BulkState(self.O, self.band_ids)
+        self._bind_raw(self.O)
+        self.disp = float("inf")
 
     def _bind_raw(self, O) -> None:
         """The memory path for the band (reads, and kicks for the discs it may kick), or the
@@ -436,8 +467,8 @@ class MatrixStepper:
 
     def save(self, path) -> None:
         """The matrix discs' state (also in the YADE checkpoint, put back by :meth:`in_yade`)."""
-        np.savez(path, ids=np.array(self.own_ids), pos=self.pos[: self.n_own],
-                 vel=self.vel[: self.n_own], steps=self.steps)
+        np.savez(path, ids=np.array(self.own_ids), band=np.array(self.band_ids),
+                 pos=self.pos[: self.n_own], vel=self.vel[: self.n_own], steps=self.steps)
 
     def load(self, path, O) -> None:
         """After ``O.load`` of a checkpoint written with :meth:`in_yade`: bind to the new scene
@@ -448,8 +479,13 @@ class MatrixStepper:
         elif O is not self.O:
             raise ValueError("matrix stepper: the matrix discs are not in the loaded scene")
         with np.load(path) as f:
-            if list(f["ids"]) != self.own_ids:
+            ids, band = [int(i) for i in f["ids"]], [int(i) for i in f["band"]]
+            if sorted(ids) != sorted(self.own_ids) or sorted(band) != sorted(self.band_ids):
                 raise ValueError(f"{path}: matrix disc ids differ from the scene's")
+            if ids != self.own_ids or band != self.band_ids:  # the saved run's row order
+                at = {i: k for k, i in enumerate(self.own_ids)}
+                bt = {i: k for k, i in enumerate(self.band_ids)}
+                self._permute([at[i] for i in ids], [bt[i] for i in band])
             if not (np.array_equal(f["pos"], self.pos[: self.n_own])
                     and np.array_equal(f["vel"], self.vel[: self.n_own])):
                 raise ValueError(f"{path}: matrix state differs from the checkpoint's")
