@@ -270,6 +270,11 @@ class MatrixStepper:
 
         setattr(__main__, KICK_CALL, self._kick)
 
+    def rows_of(self, ids) -> np.ndarray:
+        """Rows of the bodies ``ids`` (own or band) in the stepper's arrays."""
+        at = {i: k for k, i in enumerate(self.own_ids + self.band_ids)}
+        return np.array([at[int(i)] for i in ids], np.int64)
+
     def kicked_rows(self) -> np.ndarray:
         """Band rows (indices into ``band_ids``) whose pair force is handed back as a velocity
         kick (not in ``O.forces``)."""

@@ -86,14 +86,16 @@ def _run(build, steps: int, damping: float, double=None, raw: bool = True):
                 st.append(_states(ids))
             else:
                 stepper.step()
-                f_own.append(stepper.force[: len(own)].copy())
-                mine = np.hstack([stepper.pos, stepper.vel])[: len(own)]
+                rows = stepper.rows_of(own)  # the stepper keeps its rows in its own order
+                f_own.append(stepper.force[rows].copy())
+                mine = np.hstack([stepper.pos, stepper.vel])[rows]
                 st.append(np.vstack([mine, _states(band)]) if band else mine)
             fb = _forces(band)
             if stepper is not None and len(stepper.kicked_rows()):
                 # kicked discs get their pair force as a velocity kick, not in O.forces
-                k = stepper.kicked_rows()
-                fb[k] += stepper.force[len(own) + k]
+                kicked = [stepper.band_ids[k] for k in stepper.kicked_rows()]
+                where = [band.index(i) for i in kicked]
+                fb[where] += stepper.force[stepper.rows_of(kicked)]
             f_band.append(fb)
             f_wall.append(_forces(walls))
             st_w.append(_states(walls))
