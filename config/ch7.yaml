@@ -35,6 +35,9 @@ scenes:
             events_every: 500, snapshot_every: 25000, vtk_every: 0, checkpoint_every: 100000,
             keep_checkpoints: 1, progress_seconds: 60, max_steps: 3000000, max_wall_s: 172800}
       guards: {max_speed: 1.0}
+      # the quasi-viscous matrix stepped in numba outside YADE (issue 15; equivalent to the
+      # YADE-side hook, docs/results/ch7/matrix_stepper.md): yade_hook keeps every disc in YADE
+      matrix: {stepper: numba}
     presets:
       smoke:
         packing: {width: 40.0, height: 14.0}

@@ -207,13 +207,19 @@ def test_ch7_double_matrix_band_bonded_viscous_outside(tmp_path):
     """Double matrix: layer (1) inside a bonded elastic band (2) of band_thickness inside the
     quasi-viscous matrix (0): no bond touches a viscous disc, band discs lie within half the
     band thickness of the layer's centre line, the band's edge discs follow the side walls,
-    and the viscous hook ran."""
+    and the viscous law ran (the YADE-side hook, or the numba stepper on the quasi-viscous discs
+    with layer and band as its interface)."""
     spec = specs.resolve(config(), "ch7_double", "cm0.1_cl0.01", "smoke")
     out, meta = run_tiny(spec, tmp_path)
-    assert meta["hook_seconds"].get("ViscousMatrixHook") is not None
     snaps = load_snapshots(out)
     first = snaps[0]
     assert set(first["tag"].tolist()) == {0, 1, 2}
+    if spec.get("matrix", {}).get("stepper") == "numba":
+        st = meta["matrix_stepper"]
+        assert st["matrix_discs"] == int((first["tag"] == 0).sum())
+        assert st["band_discs"] == int((first["tag"] != 0).sum())
+    else:
+        assert meta["hook_seconds"].get("ViscousMatrixHook") is not None
     pairs = pair_tags(snaps[1])  # snapshot 0 is before the bonding step
     assert len(pairs) > 50 and all(0 not in p for p in pairs)
     w, h = spec["packing"]["width"], spec["packing"]["height"]

@@ -156,8 +156,7 @@ def _smoke_spec(stepper: str, **run) -> dict:
     cfg = specs.load_config()
     sp = specs.resolve(cfg, "ch7_structure", "c0.15_f0.01", "smoke")
     sp["run"].update(steps=400, record_every=50, snapshot_every=200, **run)
-    if stepper != "yade_hook":
-        sp["matrix"] = {"stepper": stepper}
+    sp["matrix"] = {"stepper": stepper}
     return sp
 
 
@@ -210,7 +209,11 @@ def test_ch7_scene_numba_stepper_through_the_runner(tmp_path):
 
 def test_matrix_stepper_key_checked_before_any_run():
     cfg = specs.load_config()
-    assert "matrix" not in specs.resolve(cfg, "ch7_structure", "c0.1_f0.01", "quick")
+    # ch. 7 steps its matrix in numba (equivalence: docs/results/ch7/matrix_stepper.md); ch. 8
+    # takes only ch. 7's material and keeps the YADE-side hook (the code's default)
+    assert specs.resolve(cfg, "ch7_elastic", "c0.05.s1", "quick")["matrix"]["stepper"] == "numba"
+    assert "matrix" not in specs.resolve(cfg, "ch8_layer", specs.preset_variants(
+        cfg, "ch8_layer", "quick")[0], "quick")
     bad = copy.deepcopy(cfg)
     bad["scenes"]["ch7_structure"]["base"]["matrix"] = {"stepper": "gpu"}
     with pytest.raises(specs.ConfigError, match=r"ch7_structure\.base\.matrix\.stepper"):

@@ -67,7 +67,9 @@ def spec_for(scene: str, variant: str, preset: str, config: str) -> dict:
 
     stepper, raw, _ = parse_config(config)
     sp = copy.deepcopy(specs.resolve(specs.load_config(), scene, variant, preset))
-    if stepper != "yade_hook":
+    if stepper == "yade_hook":  # the spec as it was before the key existed (its default)
+        sp.pop("matrix", None)
+    else:
         sp["matrix"] = {**sp.get("matrix", {}), "stepper": stepper}
         if not raw:
             sp["matrix"]["raw_exchange"] = False

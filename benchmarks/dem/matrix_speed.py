@@ -64,8 +64,7 @@ def scene_spec(n: int, stepper: str) -> dict:
     sp["packing"].update({"width": w, "height": h})
     sp["geometry"]["thickness"] = round(LAYER * h, 2)
     sp["loading"].update({"t0": 0, "t1": 1})  # walls moving from the start: a loaded scene
-    if stepper == "numba":
-        sp["matrix"] = {"stepper": "numba"}
+    sp["matrix"] = {"stepper": stepper}
     return sp
 
 
