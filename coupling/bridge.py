@@ -426,7 +426,7 @@ class CouplingBridge:
         self.support, skin, self.grid, self.nlist = grid_and_list(
             dom, self.kid, cfg.h, cfg.skin_fraction, cap)
         #: scalars of the force evaluation, the same as the stand-alone solver's
-        self.params = make_params(cfg, dim, self.support, skin)
+        self.params = make_params(cfg, dim, self.support, skin, vol_f ** (1.0 / dim))
         self.w0 = self.params.w0
         self.b = self.params.b
         self.visc_id = self.params.visc_id
@@ -452,6 +452,7 @@ class CouplingBridge:
         # the step-start copies of the stand-alone midpoint scheme, unused by the leapfrog here
         self._no_rows2 = np.zeros((0, dim))
         self._no_rows1 = np.zeros(0)
+        self._no_anchors = np.zeros(0, dtype=np.int8)  # only the stand-alone stepper anchors
         self.fout = np.zeros((max(nc, 1), 3))
         self.fsum = np.zeros((max(nc, 1), 3))  # sum of fout over the sub-steps [N]
         self.fmean = np.zeros((max(nc, 1), 3))  # force handed back: fsum / k [N]
@@ -535,8 +536,9 @@ class CouplingBridge:
             x=a["x"], v=a["v"], rho=a["rho"], m=a["m"], mu=a["mu"], kind=a["kind"], p=a["p"],
             acc=a["acc"], xdot=a["xdot"], drho=a["drho"], vvisc=a["vvisc"], c=a["c"],
             tau=a["tau"], x0=self._no_rows2, v0=self._no_rows2, rho0=self._no_rows1,
-            wall_acc=a["wall_acc"], volume=a["volume"], body=self.body, lo=self.lo, hi=self.hi,
-            box=self.box, periodic=self.periodic, bounded=self._bounded, grid_lo=g.lo,
+            wall_acc=a["wall_acc"], volume=a["volume"], anchored=self._no_anchors,
+            body=self.body, lo=self.lo, hi=self.hi, box=self.box, periodic=self.periodic,
+            bounded=self._bounded, grid_lo=g.lo,
             inv_cell=g.inv_cell, ncell=g.ncell, cell_of=nl.cell_of, cell_start=nl.cell_start,
             order=nl.order, cand=nl.cand, ncand=nl.ncand, x_ref=nl.x_ref, nbr=nl.nbr,
             ndx=nl.ndx, nw=nl.nw, nf=nl.nf, nn=nl.nn[: self.n_active], counters=nl.counters,

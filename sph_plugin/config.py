@@ -3,10 +3,21 @@
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass, field
+
+import numpy as np
 
 from .guards import GuardConfig
 from .timestep import TimestepControl
+
+#: largest accepted particle-shifting coefficient A (Sun et al. 2017 use A = 2 in our units)
+SHIFT_MAX = 10.0
+
+
+def _is_real(x) -> bool:
+    """A real number that is not a bool (True would silently mean 1)."""
+    return isinstance(x, numbers.Real) and not isinstance(x, bool | np.bool_)
 
 
 @dataclass(frozen=True)
@@ -49,6 +60,14 @@ class SPHConfig:
             velocity itself) in the viscous terms.
         lj_d: Lennard-Jones strength D [m^2/s^2] of eq. 5-25 (0 = off); lj_r0: its cut-off r0 [m]
             (~ the particle spacing).
+        shift_coefficient: particle shifting strength A (dimensionless; 0 = off, allowed
+            [0, 10]). Fluid particles are advected with ``v + dv_shift``, ``dv_shift = -A U r_s
+            sum_j 2 m_j/(rho_i + rho_j) [1 + 0.2 (W_ij/W(dx))^4] grad_i W_ij`` (Sun et al. 2017's
+            delta+ shifting with D = A U r_s, r_s the kernel support; their value is A = 2), so
+            particles drift from crowded to sparse places by a fraction of the distance they
+            flow; see ``equations.py`` and the README for the choice.
+        shift_speed: the flow speed scale U [m/s] of the shifting (e.g. the lid or wall
+            speed); required (> 0) when shift_coefficient > 0.
         skin_fraction: Verlet skin as a fraction of the kernel support (0 = rebuild the cell
             search at every force evaluation); the result does not depend on it.
         timestep: TimestepControl (safety factors).
@@ -72,6 +91,8 @@ class SPHConfig:
     boundary_velocity: str = "noslip"
     lj_d: float = 0.0
     lj_r0: float = 0.0
+    shift_coefficient: float = 0.0
+    shift_speed: float = 0.0
     skin_fraction: float = 0.2
     timestep: TimestepControl = field(default_factory=TimestepControl)
     guards: GuardConfig = field(default_factory=GuardConfig)
@@ -93,6 +114,21 @@ class SPHConfig:
             raise ValueError("lj_r0 must be positive when lj_d > 0")
         if not math.isfinite(self.c0):
             raise ValueError("c0 must be finite")
+        a = self.shift_coefficient
+        if not (_is_real(a) and math.isfinite(a) and 0.0 <= a <= SHIFT_MAX):
+            raise ValueError(f"shift_coefficient must be a number in [0, {SHIFT_MAX:g}] "
+                             f"(0 = no particle shifting), got {a!r}")
+        u = self.shift_speed
+        if not (_is_real(u) and math.isfinite(u) and u >= 0.0):
+            raise ValueError(f"shift_speed must be a finite number >= 0 [m/s], got {u!r}")
+        if a > 0.0 and not u > 0.0:
+            raise ValueError("shift_speed must be > 0 [m/s] (the flow speed scale U of the "
+                             f"shifting) when shift_coefficient > 0, got {u!r}")
+
+    @property
+    def shifting(self) -> bool:
+        """True when particle shifting is on."""
+        return self.shift_coefficient > 0.0
 
     @property
     def tait_b(self) -> float:

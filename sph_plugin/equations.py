@@ -24,6 +24,14 @@ Implemented:
 * Monaghan artificial viscosity (5-19): ``Pi_ij = (-alpha c_ij phi_ij + beta phi_ij^2)/rho_ij``
   for ``v_ij . x_ij < 0``, ``phi_ij = h v_ij.x_ij/(r^2 + eta^2)``, ``eta^2 = 0.01 h^2``;
 * XSPH (5-28): ``dx_i/dt = v_i + eps sum_j 2 m_j/(rho_i+rho_j) v_ji W_ij`` (fluid neighbours);
+* particle shifting (optional, off by default; Sun et al. 2017, delta+ SPH, after Lind et al.
+  2012): fluid particles are advected with ``v_i + dv_i``, ``dv_i = -D sum_j V_ij [1 + R
+  (W_ij/W(dx))^4] grad_i W_ij``, ``V_ij = 2 m_j/(rho_i + rho_j)``, ``R = 0.2``, ``D = A U r_s``
+  (A = ``shift_coefficient``, U = ``shift_speed``, r_s = kernel support): Fick's law down the
+  gradient of the particle concentration, so crowded particles drift to sparse places by a
+  fraction A of the distance the flow carries them. Velocity and density are not re-interpolated
+  (linear momentum unchanged exactly; the shifting moves no mass centre between fluid pairs);
+  where the kernel sum is below ``SHIFT_DEFICIENT_SUM`` only the tangential shift is kept;
 * body force (5-24) on fluid particles;
 * Lennard-Jones boundary repulsion (5-25), acceleration of a fluid particle from a non-fluid
   neighbour: ``D[(r0/r)^12 - (r0/r)^4] x_ij / r^2`` for r < r0; the reaction (same force, with
@@ -80,6 +88,14 @@ VISC_STRAIN_RATE = 2
 VISC_FULL = 3
 VISCOSITY_IDS = {"none": VISC_NONE, "morris": VISC_MORRIS, "strain_rate": VISC_STRAIN_RATE,
                  "full": VISC_FULL}
+
+
+#: particle shifting (``rates``): weight of the anti-pairing term R (W_ij / W(dx))^4 (Sun et
+#: al. 2017, after Monaghan 2000's tensile correction: it pushes close pairs apart harder)
+SHIFT_ANTI_PAIRING = 0.2
+#: kernel sum C_i = sum_j V_j W_ij below which a particle's kernel counts as deficient (a hole
+#: or a free surface): the shift then keeps only its component tangential to the deficiency
+SHIFT_DEFICIENT_SUM = 0.9
 
 
 def tait_b(c0: float, rho0: float, gamma: float) -> float:
@@ -337,18 +353,22 @@ def transposed_gradient_over_rho2(kind, vvisc, rho, m, mu, nbr, ndx, nf, nn, tau
 def rates(
     kind, v, vvisc, rho, p, c, m, mu, tau, nbr, ndx, nf, nw, nn,
     visc_model, av_alpha, av_beta, h, xsph_eps, lj_d, lj_r0, body, continuity_fluid,
-    continuity_nonfluid, acc, drho, xdot,
+    continuity_nonfluid, shift_d, w_dx, w0, acc, drho, xdot,
 ):
     """Accelerations [m/s^2], density rates [kg/m^3/s] and position rates [m/s] of all particles.
 
     For non-fluid particles ``acc`` holds the SPH interaction force per unit mass (no body
     force): their force is ``m_i acc_i`` [N, or N/m in 2D]. ``continuity_fluid`` /
     ``continuity_nonfluid`` select where eq. 5-14 is evaluated (else drho = 0).
+    ``shift_d`` [m^2/s] > 0 adds the particle-shifting velocity to the fluid position rates
+    (``w_dx`` = W at the particle spacing, ``w0`` = W(0), both [m^-d]; see ``SHIFT_*``).
     """
     n, dim = v.shape
     eta2 = 0.01 * h * h
     use_av = av_alpha > 0.0 or av_beta > 0.0
     r0sq = lj_r0 * lj_r0
+    shifting = shift_d > 0.0
+    inv_wdx = 1.0 / w_dx if shifting else 0.0
     for i in nb.prange(n):
         fi = kind[i] == FLUID
         a0 = 0.0
@@ -361,6 +381,15 @@ def rates(
         do_cont = continuity_fluid if fi else continuity_nonfluid
         rhoi = rho[i]
         pri = p[i] / (rhoi * rhoi)
+        shift_i = shifting and fi
+        # shifting sums: kernel sum C_i, plain and anti-pairing-weighted gradient of C
+        csum = m[i] / rhoi * w0
+        g0 = 0.0
+        g1 = 0.0
+        g2 = 0.0
+        s0 = 0.0
+        s1 = 0.0
+        s2 = 0.0
         for k in range(nn[i]):
             j = nbr[i, k]
             fj = kind[j] == FLUID
@@ -376,6 +405,22 @@ def rates(
                 if dim > 2:
                     vd += (v[i, 2] - v[j, 2]) * d2
                 dr += mj * vd * f
+            if shift_i:
+                # all kinds count (walls and virtual/DEM particles fill the kernel);
+                # symmetric volume 2 m_j/(rho_i + rho_j): sum_i m_i dv_i = 0 over fluid pairs
+                vij = 2.0 * mj / (rhoi + rho[j])
+                wk = nw[i, k]
+                csum += vij * wk
+                q = wk * inv_wdx
+                q *= q
+                gw = vij * f
+                sw = gw * (1.0 + SHIFT_ANTI_PAIRING * q * q)
+                g0 += gw * d0
+                g1 += gw * d1
+                g2 += gw * d2
+                s0 += sw * d0
+                s1 += sw * d1
+                s2 += sw * d2
             if not (fi or fj):
                 continue  # no momentum exchange between two non-fluid particles
             rhoj = rho[j]
@@ -453,3 +498,21 @@ def rates(
             acc[i, 2] = a2
             xdot[i, 2] = v[i, 2] + xsph_eps * x2
         drho[i] = dr
+        if shift_i:
+            t0 = -shift_d * s0
+            t1 = -shift_d * s1
+            t2 = -shift_d * s2
+            gg = g0 * g0 + g1 * g1 + g2 * g2
+            if csum < SHIFT_DEFICIENT_SUM and gg > 0.0:
+                # kernel not filled (a hole, a free surface, a solid not made of particles): drop
+                # the shift's component along the deficiency normal, so no particle is pushed
+                # into the empty side (Sun et al. 2017's free-surface rule)
+                tn = (t0 * g0 + t1 * g1 + t2 * g2) / gg
+                t0 -= tn * g0
+                t1 -= tn * g1
+                t2 -= tn * g2
+            xdot[i, 0] += t0
+            if dim > 1:
+                xdot[i, 1] += t1
+            if dim > 2:
+                xdot[i, 2] += t2

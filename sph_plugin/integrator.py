@@ -30,13 +30,26 @@ from .state import FLUID, ParticleState
 from .timestep import CRITERIA, estimate_dt, select_dt
 
 
-def make_params(cfg: SPHConfig, dim: int, support: float, skin: float) -> sp.Params:
+def particle_spacing(state: ParticleState) -> float:
+    """Mean fluid particle spacing dx = <m/rho>^(1/d) [m] (of all particles if no fluid); the
+    reference distance of the shifting's anti-pairing term."""
+    sel = state.kind == FLUID
+    if not sel.any():
+        sel = slice(None)
+    vol = float(np.mean(state.m[sel] / state.rho[sel]))
+    return vol ** (1.0 / state.dim)
+
+
+def make_params(cfg: SPHConfig, dim: int, support: float, skin: float,
+                spacing: float | None = None) -> sp.Params:
     """The scalars of ``stepper.evaluate`` / ``run_steps`` for config ``cfg`` in ``dim``
     dimensions, kernel support [m] and Verlet skin [m] (from ``grid_and_list``). Shared by the
     solver and the coupling bridge so both evaluate with the same numbers (and the same numba
-    types, hence the same compiled code)."""
+    types, hence the same compiled code). ``spacing`` [m] is the particle spacing
+    (``particle_spacing``; default h), used only by particle shifting."""
     kid = kernels.kernel_id(cfg.kernel)
     sigma_d = kernels.sigma(kid, dim)
+    dx = float(cfg.h if spacing is None else spacing)
     tc, g = cfg.timestep, cfg.guards
     return sp.Params(
         kid=kid, h=float(cfg.h), sigma_d=float(sigma_d),
@@ -48,6 +61,8 @@ def make_params(cfg: SPHConfig, dim: int, support: float, skin: float) -> sp.Par
         noslip=cfg.boundary_velocity == "noslip", visc_id=eq.VISCOSITY_IDS[cfg.viscosity],
         av_alpha=float(cfg.av_alpha), av_beta=float(cfg.av_beta),
         xsph_eps=float(cfg.xsph_eps), lj_d=float(cfg.lj_d), lj_r0=float(cfg.lj_r0),
+        shift_d=float(cfg.shift_coefficient * cfg.shift_speed * support),
+        w_dx=float(sigma_d / cfg.h**dim * kernels.shape(kid, dim, dx / cfg.h)),
         cfl=float(tc.cfl), viscous=float(tc.viscous), force=float(tc.force),
         factor=float(tc.factor), dt_max=float(tc.dt_max),
         band=float(g.density_band), p_neg=float(g.negative_pressure_tol * cfg.rho0 * cfg.c0**2),
@@ -90,7 +105,7 @@ class Solver:
         self.kid = kernels.kernel_id(cfg.kernel)
         self.support, skin, self.grid, self.nlist = grid_and_list(
             dom, self.kid, cfg.h, cfg.skin_fraction, n)
-        self.params = make_params(cfg, dim, self.support, skin)
+        self.params = make_params(cfg, dim, self.support, skin, particle_spacing(state))
         self.w0 = self.params.w0
         self.b = self.params.b
         self.visc_id = self.params.visc_id
@@ -117,6 +132,9 @@ class Solver:
         self.volume = state.m / np.where(state.kind == FLUID, state.rho, cfg.rho0)
         #: acceleration of boundary/virtual particles [m/s^2] used by the pressure extrapolation
         self.wall_acc = np.zeros((n, dim))
+        #: 1 for boundary particles that keep their place while carrying a wall velocity
+        #: (``anchor_walls``)
+        self.anchored = np.zeros(n, dtype=np.int8)
         #: neighbour-list counters (builds, updates, pairs, ...; ``neighbours.N_BUILDS`` etc.)
         self.counters = self.nlist.counters
         self.time = 0.0
@@ -134,8 +152,8 @@ class Solver:
             x=s.x, v=s.v, rho=s.rho, m=s.m, mu=s.mu, kind=s.kind, p=s.p,
             acc=self.acc, xdot=self.xdot, drho=self.drho, vvisc=self.vvisc, c=self.c,
             tau=self.tau, x0=self.x0, v0=self.v0, rho0=self.rho0, wall_acc=self.wall_acc,
-            volume=self.volume, body=self.body, lo=self.lo, hi=self.hi, box=self.box,
-            periodic=self.periodic_i8, bounded=self.bounded_i8, grid_lo=g.lo,
+            volume=self.volume, anchored=self.anchored, body=self.body, lo=self.lo, hi=self.hi,
+            box=self.box, periodic=self.periodic_i8, bounded=self.bounded_i8, grid_lo=g.lo,
             inv_cell=g.inv_cell, ncell=g.ncell, cell_of=nl.cell_of, cell_start=nl.cell_start,
             order=nl.order, cand=nl.cand, ncand=nl.ncand, x_ref=nl.x_ref, nbr=nl.nbr,
             ndx=nl.ndx, nw=nl.nw, nf=nl.nf, nn=nl.nn, counters=self.counters,
@@ -193,6 +211,15 @@ class Solver:
         if acc is not None:
             self.wall_acc[idx] = acc
         sp._wrap_periodic(self.state.x, self.lo, self.box, self.periodic_i8)
+
+    def anchor_walls(self, indices) -> None:
+        """Boundary/virtual particles ``indices`` keep their positions; their velocity is then
+        the surface velocity of a wall that slides along itself (a cavity lid, a belt): it
+        enters the no-slip ghost velocity and the continuity sum, but does not move them."""
+        idx = np.asarray(indices)
+        if np.any(self.state.kind[idx] == FLUID):
+            raise ValueError("anchor_walls is for boundary or virtual particles only")
+        self.anchored[idx] = 1
 
     # ------------------------------------------------------------------ time stepping
     def current_dt(self) -> tuple[float, str]:

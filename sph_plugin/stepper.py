@@ -41,7 +41,7 @@ Params = namedtuple(
         "kid", "h", "sigma_d", "w0", "support", "skin",
         "rho0", "b", "gamma", "c0", "p_back",
         "summation", "extrapolate", "noslip", "visc_id", "av_alpha", "av_beta", "xsph_eps",
-        "lj_d", "lj_r0",
+        "lj_d", "lj_r0", "shift_d", "w_dx",
         "cfl", "viscous", "force", "factor", "dt_max",
         "band", "p_neg", "max_neg_frac", "margin",
     ],
@@ -52,6 +52,7 @@ Arrays = namedtuple(
     [
         "x", "v", "rho", "m", "mu", "kind", "p",
         "acc", "xdot", "drho", "vvisc", "c", "tau", "x0", "v0", "rho0", "wall_acc", "volume",
+        "anchored",
         "body", "lo", "hi", "box", "periodic", "bounded",
         "grid_lo", "inv_cell", "ncell", "cell_of", "cell_start", "order", "cand", "ncand",
         "x_ref", "nbr", "ndx", "nw", "nf", "nn",
@@ -81,8 +82,8 @@ def sph_passes(a, p):
        the velocity they show to the viscous terms (pair pass);
     4. viscous stress over rho^2 (strain-rate form) or the transposed-gradient term (full
        form), if that viscosity is selected (pair pass);
-    5. momentum, continuity and XSPH rates into ``acc`` [m/s^2], ``drho`` [kg/m^3/s] and
-       ``xdot`` [m/s] (pair pass; body force on fluid only).
+    5. momentum, continuity, XSPH and particle-shifting rates into ``acc`` [m/s^2], ``drho``
+       [kg/m^3/s] and ``xdot`` [m/s] (pair pass; body force on fluid only).
 
     Each pass needs the fields of the one before (3 the pressures of 2, 4-5 the velocities
     of 3), so the order is physics, not style.
@@ -101,7 +102,7 @@ def sph_passes(a, p):
                                          a.nn, a.tau)
     eq.rates(a.kind, a.v, a.vvisc, a.rho, a.p, a.c, a.m, a.mu, a.tau, a.nbr, a.ndx, a.nf, a.nw,
              a.nn, p.visc_id, p.av_alpha, p.av_beta, p.h, p.xsph_eps, p.lj_d, p.lj_r0, a.body,
-             not p.summation, not p.extrapolate, a.acc, a.drho, a.xdot)
+             not p.summation, not p.extrapolate, p.shift_d, p.w_dx, p.w0, a.acc, a.drho, a.xdot)
 
 
 @nb.njit(cache=True)
@@ -182,15 +183,15 @@ def run_steps(a, p, t, t_end, max_steps):
         if t_end - t < dt:
             dt = t_end - t
         _save(a.x, a.v, a.rho, a.x0, a.v0, a.rho0)
-        _advance(a.kind, a.x, a.v, a.rho, a.x0, a.v0, a.rho0, a.xdot, a.acc, a.drho, 0.5 * dt,
-                 nonfluid_density)
+        _advance(a.kind, a.anchored, a.x, a.v, a.rho, a.x0, a.v0, a.rho0, a.xdot, a.acc, a.drho,
+                 0.5 * dt, nonfluid_density)
         _wrap_periodic(a.x, a.lo, a.box, a.periodic)
         st = evaluate(a, p)
         if st != OK:
             _restore(a)
             return st, steps, t, dt, dt_ctrl, crit, -1, 0.0
-        _advance(a.kind, a.x, a.v, a.rho, a.x0, a.v0, a.rho0, a.xdot, a.acc, a.drho, dt,
-                 nonfluid_density)
+        _advance(a.kind, a.anchored, a.x, a.v, a.rho, a.x0, a.v0, a.rho0, a.xdot, a.acc, a.drho,
+                 dt, nonfluid_density)
         _wrap_periodic(a.x, a.lo, a.box, a.periodic)
         t += dt
         steps += 1
@@ -215,12 +216,15 @@ def _save(x, v, rho, x0, v0, rho0):
 
 
 @nb.njit(parallel=True, cache=True)
-def _advance(kind, x, v, rho, x0, v0, rho0, xdot, acc, drho, dt, nonfluid_density):
-    """y = y0 + dt f for fluid (eqs. 6-2/6-3); kinematic x = x0 + dt v for the others."""
+def _advance(kind, anchored, x, v, rho, x0, v0, rho0, xdot, acc, drho, dt, nonfluid_density):
+    """y = y0 + dt f for fluid (eqs. 6-2/6-3); kinematic x = x0 + dt v for the others, except
+    anchored ones (``anchored[i] != 0``: a wall sliding along itself, e.g. a cavity lid, whose
+    velocity is a surface velocity and whose particles stay in place)."""
     n, dim = x.shape
     for i in nb.prange(n):
-        for d in range(dim):
-            x[i, d] = x0[i, d] + dt * xdot[i, d]
+        if anchored[i] == 0:
+            for d in range(dim):
+                x[i, d] = x0[i, d] + dt * xdot[i, d]
         if kind[i] == FLUID:
             for d in range(dim):
                 v[i, d] = v0[i, d] + dt * acc[i, d]

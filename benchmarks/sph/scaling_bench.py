@@ -63,7 +63,7 @@ pairs = int(a.nn.sum())
 def rates():
     eq.rates(a.kind, a.v, a.vvisc, a.rho, a.p, a.c, a.m, a.mu, a.tau, a.nbr, a.ndx, a.nf, a.nw,
              a.nn, p.visc_id, p.av_alpha, p.av_beta, p.h, p.xsph_eps, p.lj_d, p.lj_r0, a.body,
-             True, False, a.acc, a.drho, a.xdot)
+             True, False, p.shift_d, p.w_dx, p.w0, a.acc, a.drho, a.xdot)
 
 def best_of(fn, reps):
     fn()
