@@ -29,7 +29,11 @@ Coupling types:
   of radius ``sph_radius`` and a pair (fluid i, body b) with overlap
   ``delta = R_b + r_s - |x_i - x_b| > 0`` exchanges the normal force
   ``f = max(k_n delta - gamma_n (v_i - v_b).n, 0) n`` (``n`` from b to i; elastic repulsion +
-  dashpot, its own stiffness ``dem_stiffness`` and damping coefficient ``dem_damping``).
+  dashpot, its own stiffness ``dem_stiffness`` and damping coefficient ``dem_damping``), plus,
+  with ``dem_drag`` gamma_t > 0, the tangential dashpot ``-gamma_t (v_i - v_b)_t`` (the
+  thesis's dashpot, eq. 4-4, acts on the whole relative velocity: with it the fluid cannot
+  slide freely along a solid; ch. 6.4/6.5 scenes). Its reaction acts at the body's centre
+  (no torque: the DEM discs of those scenes carry no moments).
 
 Time integration: YADE's NewtonIntegrator is a leapfrog, ``v_{n+1/2} = v_{n-1/2} + dt F_n/m``,
 ``x_{n+1} = x_n + dt v_{n+1/2}``; the fluid is advanced by the same scheme in the same step
@@ -163,11 +167,12 @@ def _sph_band_forces(m, acc, row0, m_band, depth, fout):
 
 
 @nb.njit(cache=True)
-def _dem_contacts(kind, xf, vf, mf, rs, xb, vb, rb, m_band, kn, gn, periodic, box, lo,
+def _dem_contacts(kind, xf, vf, mf, rs, xb, vb, rb, m_band, kn, gn, gt, periodic, box, lo,
                   inv_cell, ncell, cell_of, cell_start, order, depth, acc, fout):
     """DEM-type contacts between band bodies and fluid particles (serial scatter).
 
-    Force on fluid i from body b: f = max(kn delta - gn (v_i - v_b).n, 0) n [N per depth];
+    Force on fluid i from body b: f = max(kn delta - gn (v_i - v_b).n, 0) n
+    - gt (v_i - v_b)_t [N per depth] (tangential part only if gt > 0);
     acc_i += f / m_i and fout_b -= depth f (so fluid + body forces cancel pair by pair)."""
     dim = xf.shape[1]
     n = xf.shape[0]
@@ -225,17 +230,22 @@ def _dem_contacts(kind, xf, vf, mf, rs, xb, vb, rb, m_band, kn, gn, periodic, bo
                         n0 = d0 / r
                         n1 = d1 / r
                         n2 = d2 / r
-                        vn = (vf[i, 0] - vb[k, 0]) * n0
-                        if dim > 1:
-                            vn += (vf[i, 1] - vb[k, 1]) * n1
-                        if dim > 2:
-                            vn += (vf[i, 2] - vb[k, 2]) * n2
+                        u0 = vf[i, 0] - vb[k, 0]
+                        u1 = vf[i, 1] - vb[k, 1] if dim > 1 else 0.0
+                        u2 = vf[i, 2] - vb[k, 2] if dim > 2 else 0.0
+                        vn = u0 * n0 + u1 * n1 + u2 * n2
                         fn = kn * (rc - r) - gn * vn
                         if fn <= 0.0:
-                            continue
+                            fn = 0.0
+                            if gt <= 0.0:
+                                continue
                         f0 = fn * n0
                         f1 = fn * n1
                         f2 = fn * n2
+                        if gt > 0.0:  # tangential dashpot on the sliding velocity
+                            f0 -= gt * (u0 - vn * n0)
+                            f1 -= gt * (u1 - vn * n1)
+                            f2 -= gt * (u2 - vn * n2)
                         acc[i, 0] += f0 / mf[i]
                         fout[k, 0] -= depth * f0
                         if dim > 1:
@@ -365,6 +375,8 @@ class CouplingBridge:
         virtual_mu: viscosity [Pa s] of band bodies in the SPH sums; default the mean fluid mu.
         dem_stiffness: k_n [N/m per unit depth in 2D] of DEM-type contacts (required for "dem").
         dem_damping: gamma_n [N s/m per unit depth] of the DEM-type dashpot.
+        dem_drag: gamma_t [N s/m per unit depth] of the DEM-type tangential dashpot (0: the
+            fluid slides freely along solids).
         sph_radius: contact radius [m] of an SPH particle (DEM-type); default half the spacing.
         flow_speed: expected flow speed [m/s] for the automatic dt.
     """
@@ -374,6 +386,7 @@ class CouplingBridge:
                  band_margin: float | None = None, depth: float = 1.0,
                  virtual_volume: float | None = None, virtual_mu: float | None = None,
                  dem_stiffness: float | None = None, dem_damping: float = 0.0,
+                 dem_drag: float = 0.0,
                  sph_radius: float | None = None, flow_speed: float = 0.0,
                  interval: int = 1):
         from yade import Subdomain  # imported here: a DEM-only scene never loads this module
@@ -465,6 +478,7 @@ class CouplingBridge:
         self.rb = np.zeros(max(nc, 1))
         self.kn = float(dem_stiffness or 0.0)
         self.gn = float(dem_damping)
+        self.gt = float(dem_drag)
         spacing = vol_f ** (1.0 / dim)
         self.sph_radius = 0.5 * spacing if sph_radius is None else float(sph_radius)
         # band grid (cell >= largest reach)
@@ -639,7 +653,8 @@ class CouplingBridge:
             _sph_band_forces(a["m"], a["acc"], self.n_own, mb, self.depth, self.fout)
         else:
             _dem_contacts(a["kind"], a["x"], a["v"], a["m"], self.sph_radius, self.xb, self.vb,
-                          self.rb, mb, self.kn, self.gn, self.periodic, self.box, self.lo,
+                          self.rb, mb, self.kn, self.gn, self.gt, self.periodic, self.box,
+                          self.lo,
                           self._binv, self._bncell, self._bcell_of, self._bcell_start,
                           self._border, self.depth, a["acc"], self.fout)
         self.timers["sph"] += time.perf_counter() - t1

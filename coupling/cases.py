@@ -5,7 +5,8 @@
 mu = 10 Pa s, c0 = 1 m/s):
 
 * ``momentum`` - periodic fluid box with free DEM spheres moving through it (SPH- or DEM-type,
-  optional gravity on both, coupling interval k = ``interval``): per-evaluation residual of all
+  optional gravity on both, coupling interval k = ``interval``, DEM-type tangential dashpot
+  ``drag``): per-evaluation residual of all
   pair forces; per coupling interval the impulse handed to the solids (k dt x mean force) plus
   the impulse the fluid took from them (momentum change of the fluid minus its body-force
   impulse); and the change of the total momentum fluid + DEM against the external impulse.
@@ -90,7 +91,7 @@ def _rows(O, utils, nx, ys, vel=(0.0, 0.0, 0.0)):
     return ids
 
 
-def momentum(coupling="sph", gravity=0.0, steps=200, interval=1):
+def momentum(coupling="sph", gravity=0.0, steps=200, interval=1, drag=0.0):
     yade, O, utils = _yade()
     from yade.wrapper import FrictMat
 
@@ -116,7 +117,8 @@ def momentum(coupling="sph", gravity=0.0, steps=200, interval=1):
         b.state.blockedDOFs = "zXYZ"
         b.state.vel = (rng.normal(0, 1e-2), rng.normal(0, 1e-2), 0.0)
         ids.append(O.bodies.append(b))
-    kw = {"dem_stiffness": 1e3, "dem_damping": 0.2} if coupling == "dem" else {}
+    kw = ({"dem_stiffness": 1e3, "dem_damping": 0.2, "dem_drag": float(drag)}
+          if coupling == "dem" else {})
     br = CouplingBridge(O, fluid, cfg, ids, coupling=coupling, depth=DX, band_every=5,
                         flow_speed=0.05, interval=int(interval), **kw)
     masses = np.array([O.bodies[i].state.mass for i in ids])

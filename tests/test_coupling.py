@@ -22,12 +22,14 @@ def run_case(name: str, **kw) -> dict:
     return json.loads(line[7:])
 
 
-@pytest.mark.parametrize(("coupling", "gravity", "interval"), [
-    ("sph", 0.0, 1), ("sph", 1.0, 1), ("dem", 0.0, 1), ("dem", 1.0, 1),
-    ("sph", 1.0, 3), ("dem", 1.0, 3),  # multi-rate: 3 fluid sub-steps per YADE step
+@pytest.mark.parametrize(("coupling", "gravity", "interval", "drag"), [
+    ("sph", 0.0, 1, 0.0), ("sph", 1.0, 1, 0.0), ("dem", 0.0, 1, 0.0), ("dem", 1.0, 1, 0.0),
+    ("sph", 1.0, 3, 0.0), ("dem", 1.0, 3, 0.0),  # multi-rate: 3 fluid sub-steps per YADE step
+    ("dem", 1.0, 1, 0.05),  # DEM-type tangential dashpot (ch. 6.4/6.5 scenes)
 ])
-def test_momentum_exchange_equal_and_opposite(coupling, gravity, interval):
-    r = run_case("momentum", coupling=coupling, gravity=gravity, steps=200, interval=interval)
+def test_momentum_exchange_equal_and_opposite(coupling, gravity, interval, drag):
+    r = run_case("momentum", coupling=coupling, gravity=gravity, steps=200, interval=interval,
+                 drag=drag)
     assert r["band"] == 4 and r["max_coupling_force"] > 0.0 and r["interval"] == interval
     # sum of all pair forces (fluid->solid + solid->fluid + fluid-fluid) vs sum of |forces|,
     # every sub-step
