@@ -37,7 +37,10 @@ def smoke_run(tmp_path_factory):
     """The default workflow (`all`) at preset smoke in a fresh working directory, once per
     session: (directory, completed process)."""
     work = tmp_path_factory.mktemp("smoke_workflow")
-    r = snakemake("--cores", "2", "--config", "preset=smoke", "--directory", str(work))
+    # all at smoke: ~5 min on an idle 2-core machine (ch. 8's smoke chain, the speed-accuracy
+    # levels included); the limit only catches a hang, and a loaded machine takes 3-4x longer
+    r = snakemake("--cores", "2", "--config", "preset=smoke", "--directory", str(work),
+                  timeout=2400)
     return work, r
 
 
