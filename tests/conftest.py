@@ -37,8 +37,9 @@ def smoke_run(tmp_path_factory):
     """The default workflow (`all`) at preset smoke in a fresh working directory, once per
     session: (directory, completed process)."""
     work = tmp_path_factory.mktemp("smoke_workflow")
-    # all at smoke: ~5 min on an idle 2-core machine (ch. 8's smoke chain, the speed-accuracy
-    # levels included); the limit only catches a hang, and a loaded machine takes 3-4x longer
+    # all at smoke (ch. 8's smoke chain and the speed-accuracy levels included) took ~24 min in
+    # stages on a 2-core machine at load 9-12, and the suite's whole CI run (then without them)
+    # 12 min: the limit only catches a hang
     r = snakemake("--cores", "2", "--config", "preset=smoke", "--directory", str(work),
                   timeout=2400)
     return work, r
