@@ -258,10 +258,11 @@ def _dem_contacts(kind, xf, vf, mf, rs, xb, vb, rb, m_band, kn, gn, gt, periodic
 
 @nb.njit(cache=True)
 def _kick_drift(kind, x, v, rho, acc, drho, xdot, dt, continuity, lo, box, periodic,
-                drift_virtual=False):
-    """Leapfrog for fluid rows (v += dt a; x += dt (v + xsph); rho += dt drho); boundary rows
-    move kinematically x += dt v; virtual rows are left (YADE moves them) unless
-    ``drift_virtual`` (sub-steps of a coupling interval k > 1: x += dt v, v held)."""
+                drift_virtual=False, rho_min=-math.inf):
+    """Leapfrog for fluid rows (v += dt a; x += dt (v + xsph); rho += dt drho, not below
+    ``rho_min``); boundary rows move kinematically x += dt v; virtual rows are left (YADE
+    moves them) unless ``drift_virtual`` (sub-steps of a coupling interval k > 1: x += dt v,
+    v held)."""
     n, dim = x.shape
     for i in range(n):
         if kind[i] == FLUID:
@@ -271,6 +272,8 @@ def _kick_drift(kind, x, v, rho, acc, drho, xdot, dt, continuity, lo, box, perio
                 x[i, d] += dt * (xdot[i, d] - vold + v[i, d])
             if continuity:
                 rho[i] += dt * drho[i]
+                if rho[i] < rho_min:
+                    rho[i] = rho_min
         elif kind[i] != VIRTUAL or drift_virtual:
             for d in range(dim):
                 x[i, d] += dt * v[i, d]
@@ -377,6 +380,8 @@ class CouplingBridge:
         dem_damping: gamma_n [N s/m per unit depth] of the DEM-type dashpot.
         dem_drag: gamma_t [N s/m per unit depth] of the DEM-type tangential dashpot (0: the
             fluid slides freely along solids).
+        density_floor: the fluid's continuity density is not taken below this [kg/m^3]
+            (None: no floor).
         sph_radius: contact radius [m] of an SPH particle (DEM-type); default half the spacing.
         flow_speed: expected flow speed [m/s] for the automatic dt.
     """
@@ -386,7 +391,7 @@ class CouplingBridge:
                  band_margin: float | None = None, depth: float = 1.0,
                  virtual_volume: float | None = None, virtual_mu: float | None = None,
                  dem_stiffness: float | None = None, dem_damping: float = 0.0,
-                 dem_drag: float = 0.0,
+                 dem_drag: float = 0.0, density_floor: float | None = None,
                  sph_radius: float | None = None, flow_speed: float = 0.0,
                  interval: int = 1):
         from yade import Subdomain  # imported here: a DEM-only scene never loads this module
@@ -479,6 +484,15 @@ class CouplingBridge:
         self.kn = float(dem_stiffness or 0.0)
         self.gn = float(dem_damping)
         self.gt = float(dem_drag)
+        #: continuity density of the fluid not below this [kg/m^3] (``density_floor``; -inf:
+        #: none). With ``SPHConfig.pressure_floor`` at the rest pressure: a cavitating fluid
+        #: (ch. 6.4/6.5), whose particles separate at rho0 instead of stretching.
+        self.rho_min = -math.inf if density_floor is None else float(density_floor)
+        #: ``extra_forces(bridge)``: called at the end of every force evaluation (``rates``),
+        #: before the leapfrog kick: a scene adds its own forces on the fluid rows to
+        #: ``bridge.acc`` there (e.g. fluid-wall contacts, ch. 6.4) or reads the evaluation
+        #: (diagnostics of every sub-step). None: nothing.
+        self.extra_forces = None
         spacing = vol_f ** (1.0 / dim)
         self.sph_radius = 0.5 * spacing if sph_radius is None else float(sph_radius)
         # band grid (cell >= largest reach)
@@ -657,6 +671,8 @@ class CouplingBridge:
                           self.lo,
                           self._binv, self._bncell, self._bcell_of, self._bcell_start,
                           self._border, self.depth, a["acc"], self.fout)
+        if self.extra_forces is not None:
+            self.extra_forces(self)
         self.timers["sph"] += time.perf_counter() - t1
 
     def advance_fluid(self) -> None:
@@ -672,7 +688,8 @@ class CouplingBridge:
             _accumulate(self.fsum, self.fout, mb, j == 0)
             a = self._v
             _kick_drift(a["kind"], a["x"], a["v"], a["rho"], a["acc"], a["drho"], a["xdot"],
-                        self.dt, not self._summation, self.lo, self.box, self.periodic, sub)
+                        self.dt, not self._summation, self.lo, self.box, self.periodic, sub,
+                        self.rho_min)
             if sub and self.coupling == "dem":
                 _drift_rows(self.xb, self.vb, mb, self.dt, self.lo, self.box, self.periodic)
             self.timers["sph"] += time.perf_counter() - t1

@@ -210,6 +210,12 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int,
         state_path: Path | None = None) -> dict:
     from yade_scripts.yade_env import import_yade
 
+    # numba's OpenMP pool, once launched, sets libgomp's thread count to NUMBA_NUM_THREADS
+    # (default: the cores) for the whole process; YADE's parallel loops then run with more
+    # threads than its force container was made for (OMP_NUM_THREADS at import) and crashed
+    # in ForceContainer::addForce (gdb, a coupled scene with DEM contacts, issue 14). Same
+    # count on both sides, before numba is imported.
+    os.environ.setdefault("NUMBA_NUM_THREADS", str(threads))
     yade = import_yade(threads=threads, pypi_vtk=False)
     import numba
     from yade import O
@@ -286,6 +292,10 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int,
         rec.ejected = {int(k): int(v) for k, v in held.get("ejected", {}).items()}
         rec.rebind(O)
     rec.open(resume_step)
+    if stepper is not None and hasattr(stepper, "attach_recorder"):
+        # a stepper with its own records (the DEM-type coupled scenes: fluid.csv and fluid
+        # snapshots next to the recorder's files)
+        stepper.attach_recorder(rec, resume_step)
     # the step budget also bounds the wall time: refuse a run that cannot finish in time
     if target > r["max_steps"]:
         raise BudgetExceeded(f"run.steps = {target} exceeds run.max_steps = {r['max_steps']}")
@@ -438,7 +448,9 @@ def execute(a) -> int:
             raise
         return code
     work = out / "work"
-    for name in ("timeseries.csv", "events.csv"):
+    for name in ("timeseries.csv", "events.csv", "fluid.csv"):
+        if name == "fluid.csv" and not (work / name).exists():
+            continue  # only the coupled scenes with a stepper recorder write it
         os.replace(work / name, out / name)
     shutil.rmtree(out / "snapshots", ignore_errors=True)
     os.replace(work / "snapshots", out / "snapshots")

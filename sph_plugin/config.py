@@ -35,6 +35,12 @@ class SPHConfig:
         rho0: reference density [kg/m^3] (1000 in the thesis).
         gamma: Tait exponent (7, eq. 5-26). B = c0^2 rho0 / gamma.
         background_pressure: p_b [Pa] added to the Tait pressure (0 = thesis).
+        pressure_floor: the fluid pressure is not taken below this [Pa] (-inf = no floor).
+            0 lets a fluid cavitate instead of carrying tension: with the DEM-type coupling of
+            ch. 6.4/6.5 the fluid next to rock is an SPH free surface, and a pressure wave
+            reflected there turned into tension, clumping and a -20 % density (the
+            ch6_hydrofrac smoke notch, issue 14); tension is not physical there either (a
+            hydraulic fracture's tip region is a fluid lag at ~zero pressure).
         kernel: 'quintic' (thesis), 'cubic' or 'wendland_c2'.
         density: 'continuity' (eq. 5-14, thesis) or 'summation' (eq. 5-12).
         viscosity: 'morris' (Morris et al. 1997), 'full' (Morris + two-loop transposed-gradient
@@ -61,6 +67,7 @@ class SPHConfig:
     rho0: float = 1000.0
     gamma: float = 7.0
     background_pressure: float = 0.0
+    pressure_floor: float = -math.inf
     kernel: str = "quintic"
     density: str = "continuity"
     viscosity: str = "morris"

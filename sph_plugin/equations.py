@@ -100,14 +100,17 @@ def summation_density(kind, m, nbr, nw, nn, w0, rho):
 
 
 @nb.njit(parallel=True, cache=True)
-def tait_eos(kind, rho, rho0, b, gamma, c0, p_back, fluid_only, p, c):
-    """Pressure p [Pa] and sound speed c [m/s] from density by the Tait EOS (eq. 5-26)."""
+def tait_eos(kind, rho, rho0, b, gamma, c0, p_back, fluid_only, p, c, p_min=-math.inf):
+    """Pressure p [Pa] and sound speed c [m/s] from density by the Tait EOS (eq. 5-26), not
+    below ``p_min`` [Pa] (``SPHConfig.pressure_floor``; -inf: no floor)."""
     for i in nb.prange(rho.shape[0]):
         if fluid_only and kind[i] != FLUID:
             continue
         ratio = rho[i] / rho0
         rg = ratio**gamma
         p[i] = b * (rg - 1.0) + p_back
+        if p[i] < p_min:
+            p[i] = p_min
         c[i] = c0 * math.sqrt(rg / ratio)
 
 

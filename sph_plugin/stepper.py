@@ -39,7 +39,7 @@ Params = namedtuple(
     "Params",
     [
         "kid", "h", "sigma_d", "w0", "support", "skin",
-        "rho0", "b", "gamma", "c0", "p_back",
+        "rho0", "b", "gamma", "c0", "p_back", "p_min",
         "summation", "extrapolate", "noslip", "visc_id", "av_alpha", "av_beta", "xsph_eps",
         "lj_d", "lj_r0",
         "cfl", "viscous", "force", "factor", "dt_max",
@@ -89,7 +89,8 @@ def sph_passes(a, p):
     """
     if p.summation:
         eq.summation_density(a.kind, a.m, a.nbr, a.nw, a.nn, p.w0, a.rho)
-    eq.tait_eos(a.kind, a.rho, p.rho0, p.b, p.gamma, p.c0, p.p_back, p.extrapolate, a.p, a.c)
+    eq.tait_eos(a.kind, a.rho, p.rho0, p.b, p.gamma, p.c0, p.p_back, p.extrapolate, a.p, a.c,
+                p.p_min)
     eq.boundary_fields(a.kind, a.v, a.wall_acc, a.rho, a.p, a.c, a.m, a.volume, a.nbr, a.ndx,
                        a.nw, a.nn, a.body, p.extrapolate, p.noslip, p.rho0, p.b, p.gamma, p.c0,
                        p.p_back, a.vvisc)
@@ -195,7 +196,8 @@ def run_steps(a, p, t, t_end, max_steps):
         t += dt
         steps += 1
         # end-of-step fluid pressures, for the tensile guard and for output
-        eq.tait_eos(a.kind, a.rho, p.rho0, p.b, p.gamma, p.c0, p.p_back, True, a.p, a.c)
+        eq.tait_eos(a.kind, a.rho, p.rho0, p.b, p.gamma, p.c0, p.p_back, True, a.p, a.c,
+                    p.p_min)
         code, i, value = gd.check_state(a.kind, a.x, a.v, a.rho, a.lo, a.hi, a.bounded,
                                         p.margin, p.rho0, p.band, a.p, p.p_neg,
                                         p.max_neg_frac)

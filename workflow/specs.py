@@ -372,7 +372,7 @@ def _check_packing(spec: dict, where: str) -> None:
         raise ConfigError(f"{where}: packing of {p['width']} x {p['height']} holds ~{est:.0f} "
                           f"particles < packing.n_particles = {p['n_particles']}")
     ld = spec["loading"]
-    if ld["t1"] < ld["t0"]:
+    if "t0" in ld and "t1" in ld and ld["t1"] < ld["t0"]:
         raise ConfigError(f"{where}: loading.t1 = {ld['t1']} must be >= loading.t0 = {ld['t0']}")
 
 

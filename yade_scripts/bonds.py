@@ -1,6 +1,6 @@
 """Bonds of the brittle material: which pairs are bonded, and their constants (model units).
 
-Three bond models (``material.bond_model``; docs/bonds.md):
+Four bond models (``material.bond_model``; docs/bonds.md):
 
 - ``yade_scaled`` (calibration scenes' default): YADE's own radius-scaled CohFrictPhys constants.
 - ``brittle_beam`` (ch. 7 default): ESyS's ``BrittleBeamPrms`` with 2D mode set *before* the
@@ -20,6 +20,18 @@ Three bond models (``material.bond_model``; docs/bonds.md):
   tension and shear breaking (the same criterion without the moment term, since
   Fs_max / Fn_max = tan phi). :func:`set_esys_thesis_bonds` marks the scene
   (``O.tags["bond_model"]``) so the recorder knows.
+
+- ``lsm_central`` (chapter 6.4/6.5 coupled scenes, SI per unit depth): the thesis's ch. 6 DEM
+  (6.2.2, the initial Lattice Solid Model of Mora & Place 1994): central bonds
+  ``F = k (r - r0)`` with a constant ``k`` (``material.stiffness`` [N/m per m depth]) and the
+  rest length r0 = the distance the bond was made at (stress-free start), no shear stiffness,
+  no moments; a bond breaks in tension when ``r - r0 > break_strain (r1 + r2)``
+  (YADE's own fragile tension break on ``normalAdhesion = k break_strain (r1 + r2)``).
+  :func:`set_lsm_central_bonds`. Why not the BrittleBeam models here: the thesis's ch. 6 used
+  this simpler DEM (it names rotational bonds as a possible extension), and ESyS's 2D
+  BrittleBeam constants (pi E for both kn and the bending kr) are model-unit constants whose
+  bending stiffness in SI with sub-millimetre discs would make the rotation step ~1e4 times
+  smaller than the translation step.
 
 After breaking, every model leaves an elastic-frictional contact (Cundall-Strack, mu = tan(phi) =
 0.6), as :func:`set_breaking_state` (YADE's ``SetBreakingState``) leaves it. Contacts that form
@@ -130,7 +142,37 @@ def set_esys_thesis_bonds(O, young: float, poisson: float, cohesion: float,
     return n
 
 
-SETTERS = {"brittle_beam": set_brittle_beam_bonds, "esys_thesis": set_esys_thesis_bonds}
+def set_lsm_central_bonds(O, stiffness: float, break_strain: float) -> int:
+    """Give every unbroken cohesive interaction the thesis's ch. 6 central bond: normal
+    stiffness ``stiffness`` [N/m], rest length = its current centre distance (``unp`` = the
+    penetration depth of the bonding step, so the start is stress free), no shear, bending or
+    twist stiffness, tensile strength ``stiffness x break_strain x (r1 + r2)`` [N], no shear
+    failure (the bond carries no shear force); every disc is put at rest (the bonding step's
+    motion came from the old rest length). Returns the number of bonds set. Call once right
+    after the bonding step."""
+    n = 0
+    for i, ph in _bonds(O):
+        g = i.geom
+        ph.kn, ph.ks, ph.kr, ph.ktw = float(stiffness), 0.0, 0.0, 0.0
+        ph.unp = g.penetrationDepth
+        ph.normalForce = g.normal * 0.0
+        ph.shearForce = g.normal * 0.0
+        ph.normalAdhesion = float(stiffness * break_strain * (g.refR1 + g.refR2))
+        ph.shearAdhesion = 1.0e100  # never reached: no shear force
+        n += 1
+    # the bonding step itself ran YADE's own constants with the rest length r1 + r2: pairs
+    # bonded across a gap (detection factor > 1) pulled their discs together in that step
+    # (0.15 m/s after it in the ch. 6.5 smoke block, breaking bonds at once); with the rest
+    # length now the current distance, that motion is an artefact: the discs start at rest
+    for b in O.bodies:
+        if b.dynamic and hasattr(b.shape, "radius"):
+            b.state.vel = (0.0, 0.0, 0.0)
+            b.state.angVel = (0.0, 0.0, 0.0)
+    return n
+
+
+SETTERS = {"brittle_beam": set_brittle_beam_bonds, "esys_thesis": set_esys_thesis_bonds,
+           "lsm_central": set_lsm_central_bonds}
 
 
 def set_bonds(O, model: str = "brittle_beam", **constants) -> int:

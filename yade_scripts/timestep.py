@@ -85,6 +85,20 @@ def esys_thesis_critical_dt(pos, rad, density: float, young: float, poisson: flo
     return float(min(np.sqrt(m[ok] / kt[ok]).min(), np.sqrt(inertia[ok] / kr[ok]).min()))
 
 
+def lsm_central_critical_dt(pos, rad, masses, stiffness: float,
+                            detection_factor: float) -> float:
+    """:func:`critical_dt` predicted from the packing for ``lsm_central`` bonds (a constant
+    normal stiffness [N/m] per bond, no shear or bending stiffness: translation only) on the
+    pairs :func:`bond_pairs` finds; ``masses`` [kg] per disc. inf for a disc without bonds."""
+    import numpy as np
+
+    pairs = bond_pairs(pos, rad, detection_factor)
+    z = np.bincount(pairs.ravel(), minlength=len(rad)).astype(float)
+    ok = z > 0
+    return float(np.sqrt(np.asarray(masses)[ok] / (z[ok] * stiffness)).min()) if ok.any() \
+        else float("inf")
+
+
 def check_time_step(O, hooks=()) -> float:
     """Refuse (ValueError) a time step above the critical estimate of YADE's interactions and
     of the hooks' own pair forces; returns the critical estimate."""

@@ -173,15 +173,57 @@ $defs:
           band_every: {type: integer, minimum: 1}
           coupling_interval: {type: integer, minimum: 1,
                               description: "k fluid sub-steps per YADE step (multi-rate)"}
+          dx: {$ref: "#/$defs/positive", description: "ch. 6.4/6.5: fluid particle spacing [m]"}
+          h_over_dx: {type: number, minimum: 0.8, maximum: 2.0,
+                      description: "ch. 6.4/6.5: smoothing length / spacing"}
+          tait_b: {$ref: "#/$defs/positive",
+                   description: "ch. 6.4/6.5: Tait B [Pa] (thesis 1.013e5); c0 = sqrt(7 B / rho)"}
+          lj_d: {$ref: "#/$defs/nonneg", description: "ch. 6.4/6.5: Lennard-Jones boundary repulsion D [m^2/s^2] (thesis 5-25), r0 = dx"}
+          cavitation: {type: boolean, description: "ch. 6.4/6.5: the fluid density is not taken below rho0 (with pressure_floor 0: the fluid cavitates instead of carrying tension)"}
+          lj_r0_over_dx: {type: number, exclusiveMinimum: 0, maximum: 1.5, description: "ch. 6.4/6.5: Lennard-Jones cut-off r0 / dx (default 0.75)"}
+          pressure_floor: {type: number, description: "ch. 6.4/6.5: the fluid pressure is not taken below this [Pa] (0: cavitation instead of tension)"}
+          density_band: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5,
+                         description: "ch. 6.4/6.5 guard: |rho/rho0 - 1| above it stops the run"}
+          sph_options:
+            description: "ch. 6.4/6.5: extra SPHConfig keyword arguments (e.g. a particle regularisation), passed through"
+            type: object
           boundary_velocity: {enum: [noslip, wall], description: "viscous velocity of DEM rows"}
           av_alpha: {$ref: "#/$defs/nonneg", description: "Monaghan artificial viscosity alpha"}
           xsph_eps: {type: number, minimum: 0, maximum: 1}
+      pump:
+        description: ch. 6.5 hydraulic fracturing, notch and pump (SI)
+        type: object
+        additionalProperties: false
+        properties:
+          notch_width: {$ref: "#/$defs/positive", description: "[m], a multiple of fluid.dx"}
+          notch_depth: {$ref: "#/$defs/positive", description: "[m], a multiple of fluid.dx"}
+          column_height: {$ref: "#/$defs/positive", description: "fluid column above the block [m]"}
+          piston_speed: {$ref: "#/$defs/positive", description: "[m/s]"}
+          ramp_time: {$ref: "#/$defs/nonneg", description: "piston speed ramp [s]"}
+          travel: {$ref: "#/$defs/positive", description: "piston travel of the run [m]"}
+          frame_steps: {type: integer, minimum: 1, description: "tip series sampling (thesis: every 1000 steps)"}
+          aspect_fraction: {type: number, exclusiveMinimum: 0, maximum: 1,
+                            description: "Fig 6-17: crack shape at this fraction of the run"}
+      coupling:
+        description: ch. 6.4/6.5 DEM-type fluid-disc contacts (per unit depth)
+        type: object
+        additionalProperties: false
+        properties:
+          stiffness: {$ref: "#/$defs/positive", description: "k_c [N/m per m depth]"}
+          damping_ratio: {$ref: "#/$defs/nonneg",
+                          description: "normal dashpot / critical damping 2 sqrt(k_c m_f)"}
+          drag_factor: {$ref: "#/$defs/nonneg",
+                        description: "tangential dashpot = drag_factor x mu [N s/m^2]"}
+          wall_stiffness: {$ref: "#/$defs/positive",
+                           description: "ch. 6.4: fluid-wall contact k_w [N/m per m depth]"}
       geometry:
         type: object
 
         additionalProperties: false
         properties:
           dip: {type: number, minimum: 0, exclusiveMaximum: 90, description: "layer dip, degrees"}
+          matrix_thickness: {$ref: "#/$defs/positive",
+                             description: "ch. 6.4: each viscous SPH layer's thickness [m]"}
           thickness: {$ref: "#/$defs/positive"}
           length: {$ref: "#/$defs/positive"}
           ends: {enum: [open, round_welded, square_welded]}
@@ -203,19 +245,20 @@ $defs:
           cohesion: {$ref: "#/$defs/nonneg"}
           tan_phi: {$ref: "#/$defs/nonneg"}
           viscosity: {$ref: "#/$defs/nonneg", description: "matrix micro-viscosity alpha (dashpot)"}
-          stiffness: {$ref: "#/$defs/positive", description: "matrix elastic k (pair k/(r1+r2))"}
+          stiffness: {$ref: "#/$defs/positive", description: "matrix elastic k (pair k/(r1+r2)); lsm_central: bond stiffness [N/m per m depth]"}
           cutoff: {type: number, minimum: 0.5, maximum: 2.0, description: "dashpot range / (r1+r2)"}
           dash_half: {type: boolean, description: "dashpot length (r1+r2)/2 instead of r1+r2"}
           rot_damping: {$ref: "#/$defs/nonneg", description: "rotational damping gamma (1/time)"}
           bond_model:
-            enum: [yade_scaled, brittle_beam, esys_thesis]
+            enum: [yade_scaled, brittle_beam, esys_thesis, lsm_central]
             description: >
               bond constants and failure (docs/bonds.md): yade_scaled = YADE's radius-scaled
               CohFrictPhys; brittle_beam = ESyS BrittleBeam with 2D mode set first (pi E, pi C,
               no size scaling; YADE's tension/shear breaking); esys_thesis = ESyS BrittleBeam in
               the thesis scripts' order (per-bond size-scaled constants from d0, Mb = kb theta/2,
               ESyS's combined criterion N + S > 1 with the bending moment, checked after every
-              step by the recorder)
+              step by the recorder); lsm_central = the thesis's ch. 6 DEM (6.2.2): central
+              bonds k (r - r0), no shear or bending, broken in tension at break_strain
           bond_detection_factor: {type: number, minimum: 1.0, maximum: 1.5}
           rolling_resistance: {enum: [all_contacts, bonds_only],
                                description: "bonded: contacts with bending/twist moments"}
@@ -235,6 +278,10 @@ $defs:
                     description: "ch. 7 elastic: translational viscous damping (1/time)"}
           layer_density: {$ref: "#/$defs/positive",
                           description: "ch. 8: density of the bonded (layer / block) discs"}
+          break_strain: {$ref: "#/$defs/positive",
+                         description: "lsm_central: bond breaks at r - r0 > break_strain (r1 + r2)"}
+          dt_factor: {type: number, exclusiveMinimum: 0, maximum: 1,
+                      description: "ch. 6.4/6.5: DEM step / its a-priori critical step"}
           layer_scale: {type: number, minimum: 1,
                         description: "ch. 8: the layer's E, C and density x S"}
       loading:
@@ -250,6 +297,7 @@ $defs:
           final_strain: {type: number, exclusiveMinimum: 0, maximum: 1,
                          description: "if given, run.steps follows from it"}
           differential_stress: {$ref: "#/$defs/positive", description: "sigma_1 - sigma_3 [Pa]"}
+          ramp_time: {$ref: "#/$defs/nonneg", description: "ch. 6.4: wall speed and confinement ramp [s]"}
           mean_stress: {$ref: "#/$defs/positive", description: "initial pressure [Pa]"}
           rate_factor: {$ref: "#/$defs/positive",
                         description: "top/bottom speed / (sigma_diff/(4 mu)) (H/2)"}
