@@ -65,6 +65,21 @@ COVERED_BY = {
         "the sheared matrix and layer (shear rate, sub-simple confinement, the two-stage "
         "switch) at the extremes (no probe yet)",
     ),
+    "sph_boudinage": (
+        "results/benchmarks/coupling_extremes.csv",
+        "the coupled runner's fluid at 10x below / above the thesis's viscosity range, with and "
+        "without density scaling, and its refusal of unstable coupling intervals (SPH-type "
+        "coupling, ch. 6.3)",
+        "DEM-type coupling of the fluid to the bonded layer, the fluid's pressure and density "
+        "floors, large strain (no probe yet)",
+    ),
+    "sph_hydrofrac": (
+        "results/benchmarks/coupling_extremes.csv",
+        "the coupled runner's fluid at extreme viscosity and density scaling and its refusal of "
+        "unstable coupling intervals (SPH-type coupling, ch. 6.3)",
+        "DEM-type coupling, the piston's speed, water-like viscosity 1e-3 Pa s in a crack (no "
+        "probe yet)",
+    ),
 }
 
 
