@@ -186,6 +186,41 @@ def case_band(damping: float = 0.0, raw: float = 1.0):
                          raw=bool(raw)))
 
 
+def case_damping():
+    """Three spinning, moving discs (two in contact, one free) under RotationalDamping and
+    LinearDamping every 3 steps, stepped twice from the same start: the velocities scaled in
+    the bodies' memory (``raw``) and through the bulk API. Returns each path's name, the
+    largest difference of every state, and the decay of the free disc's spin and velocity."""
+    out = {}
+    for raw in (True, False):
+        O.reset()
+        O.engines = eng.frictional_engines()
+        m = mat.matrix_material(O, 1.0e3)
+        ids = [_disc(0.0, 0.0, 0.5, m, 0b010, vel=(0.1, 0.0)),
+               _disc(0.95, 0.0, 0.5, m, 0b010, vel=(-0.1, 0.05)),
+               _disc(5.0, 0.0, 0.5, m, 0b010, vel=(0.2, -0.3))]
+        for k, i in enumerate(ids):
+            O.bodies[i].state.angVel = (0.0, 0.0, 0.5 + k)
+        O.dt = 1.0e-3
+        hooks = [hk.RotationalDamping(O, ids, 2.0, every=3, raw=raw),
+                 hk.LinearDamping(O, ids, 1.0, every=3, raw=raw)]
+        rows = []
+        for k in range(60):
+            for h in hooks:
+                h.apply(O, k)
+            O.step()
+            rows.append([[*O.bodies[i].state.pos, *O.bodies[i].state.vel,
+                          *O.bodies[i].state.angVel] for i in ids])
+        out[raw] = {"paths": [h.path for h in hooks], "states": np.array(rows)}
+    a, b = out[True]["states"], out[False]["states"]
+    free0 = np.array([0.2, -0.3, 2.5])
+    return {"paths_raw": out[True]["paths"], "paths_api": out[False]["paths"],
+            "max_abs_diff": float(np.abs(a - b).max()), "scale": float(np.abs(a).max()),
+            # the free disc after 60 steps (20 applications of exp(-gamma dt 3)): spin, vel
+            "free_spin": float(a[-1, 2, 8]), "free_vel": [float(a[-1, 2, 3]), float(a[-1, 2, 4])],
+            "free_start": free0.tolist()}
+
+
 if __name__ == "__main__":
     args = [float(a) for a in sys.argv[2:]]
     res = globals()[f"case_{sys.argv[1]}"](*args)

@@ -152,6 +152,21 @@ def test_band_crossing_same_forces_and_motion_as_the_yade_path(raw):
                                                     ("disabled (matrix.raw_exchange: false)", 0))
 
 
+@pytest.mark.yade
+def test_velocity_dampings_in_memory_equal_the_bulk_api_and_the_exact_decay():
+    """RotationalDamping and LinearDamping scale spins and velocities in the bodies' memory
+    (yade_scripts.raw_state): the same doubles as the bulk-API path, to the last bit, and a
+    free disc decays as exp(-gamma t) (20 applications of exp(-gamma dt 3), dt 1e-3)."""
+    res = _case("damping")
+    assert res["paths_raw"] == ["raw", "raw"] and all(p.startswith("api") for p in
+                                                     res["paths_api"])
+    assert res["max_abs_diff"] == 0.0 and res["scale"] > 1.0
+    spin0, vx0, vy0 = res["free_start"][2], *res["free_start"][:2]
+    assert res["free_spin"] == pytest.approx(spin0 * math.exp(-2.0 * 1e-3 * 60), rel=1e-12)
+    assert res["free_vel"] == pytest.approx([vx0 * math.exp(-1e-3 * 60),
+                                             vy0 * math.exp(-1e-3 * 60)], rel=1e-12)
+
+
 def _smoke_spec(stepper: str, **run) -> dict:
     cfg = specs.load_config()
     sp = specs.resolve(cfg, "ch7_structure", "c0.15_f0.01", "smoke")

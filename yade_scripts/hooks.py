@@ -7,8 +7,9 @@ discs receive no torque.
 
 Rotational damping 0.01 (thesis): YADE's NewtonIntegrator damping is Cundall's non-viscous
 damping of forces and torques together, not this; :class:`RotationalDamping` scales angular
-velocities by exp(-gamma dt every) with one bulk read/write every ``every`` steps (default: the
-interval that removes at most 1 % per application; exact in total).
+velocities by exp(-gamma dt every) every ``every`` steps (default: the interval that removes at
+most 1 % per application; exact in total), in the bodies' memory (:mod:`yade_scripts.raw_state`,
+~0.01 us per body) or, where that is refused, with one bulk read/write (~2 us per body).
 """
 
 from __future__ import annotations
@@ -126,24 +127,43 @@ class ViscousMatrixHook:
 class VelocityDamping:
     """Velocity components ``columns`` of the bodies' state rows (3:5 translational x, y; 6:9
     angular) scaled by exp(-gamma dt every) every ``every`` steps: F = -gamma m v (T = -gamma I
-    w) integrated exactly over the interval and applied at its end, with one bulk read and
-    write of the state. By default ``every`` is the largest interval whose factor removes at
-    most ``max_decay`` (1 %): max(1, floor(max_decay / (gamma dt))), e.g. 100 steps for
-    gamma = 0.01, dt = 0.01 (the damping time 1/gamma is ~10^4 steps). Measured cost at 20k
-    discs: ~2 us per disc per application (benchmarks/dem/overhead.py)."""
+    w) integrated exactly over the interval and applied at its end, in the bodies' memory
+    (``raw``, the default where :func:`yade_scripts.raw_state.bind` accepts the bodies) or with
+    one bulk read and write of the state. By default ``every`` is the largest interval whose
+    factor removes at most ``max_decay`` (1 %): max(1, floor(max_decay / (gamma dt))), e.g. 100
+    steps for gamma = 0.01, dt = 0.01 (the damping time 1/gamma is ~10^4 steps). Cost per disc
+    and application: ~2 us through the bulk API, ~0.01 us in memory
+    (benchmarks/dem/overhead.py)."""
 
     columns = (6, 9)
+    # the same components in the State object: (attribute, number of components from x)
+    raw_target = ("angVel", 3)
 
-    def __init__(self, O, ids, gamma: float, every: int | None = None, max_decay: float = 0.01):
+    def __init__(self, O, ids, gamma: float, every: int | None = None, max_decay: float = 0.01,
+                 raw: bool = True):
         self.bulk = BulkState(O, ids)
         self.gamma = float(gamma)
         if every is None:
             every = max(1, int(max_decay / max(self.gamma * O.dt, 1e-300))) if O.dt > 0 else 1
         self.every = int(every)
         self.seconds = 0.0
+        self.use_raw = bool(raw)
+        self._bind_raw(O)
+
+    def _bind_raw(self, O) -> None:
+        """The memory path if allowed and the layout checks pass, else the bulk API; ``path``
+        says which and why (the same multiplication of the same doubles either way)."""
+        self.raw = None
+        self.path = "api: raw state access switched off"
+        if self.use_raw and self.bulk.m and self.gamma > 0:
+            from yade_scripts import raw_state
+
+            self.raw, why = raw_state.bind([O.bodies[i].state for i in self.bulk.ids])
+            self.path = "raw" if self.raw is not None else f"api: {why}"
 
     def rebind(self, O) -> None:
         self.bulk.rebind(O)
+        self._bind_raw(O)
 
     def apply(self, O, step: int) -> None:
         import time
@@ -151,10 +171,14 @@ class VelocityDamping:
         if self.gamma <= 0 or step % self.every or not self.bulk.m:
             return
         t = time.perf_counter()
-        st = self.bulk.read()
-        a, b = self.columns
-        st[:, a:b] *= math.exp(-self.gamma * O.dt * self.every)
-        self.bulk.write(st)
+        factor = math.exp(-self.gamma * O.dt * self.every)
+        if self.raw is not None:
+            self.raw.scale(*self.raw_target, factor)
+        else:
+            st = self.bulk.read()
+            a, b = self.columns
+            st[:, a:b] *= factor
+            self.bulk.write(st)
         self.seconds += time.perf_counter() - t
 
 
@@ -168,3 +192,4 @@ class LinearDamping(VelocityDamping):
     """Translational viscous damping of the in-plane velocity (x, y)."""
 
     columns = (3, 5)
+    raw_target = ("vel", 2)

@@ -8,18 +8,19 @@ step of a bonded disc; the memory path costs ~0.01 us.
 
 What is touched, per body (YADE 2023.02a, x86-64; the layout is probed and checked, never
 assumed; the machinery is :mod:`yade_scripts.raw_bonds`'s): the ``State`` object's position
-(``se3.position``) and velocity (``vel``), three doubles each. The State's address is the one
-YADE's ``repr`` names; the two offsets are found by writing a sentinel through the API and
-finding its bytes inside the object's own heap block (then the old value is written back and
-the bytes must be restored), in a forked child first (a wrong layout can only crash the
-child). Then every body is read both ways and must agree; :meth:`RawStates.verify` repeats that
-check when asked (the stepper does every ``VERIFY_EVERY`` steps) and the stepper falls back to
-the API on a disagreement. Reads happen between steps (YADE idle); the kick (v += dt F / m on
-the free axes) happens inside the step, in a ``PyRunner`` between the InteractionLoop (which
-reads v_{n-1/2}) and NewtonIntegrator (which then adds YADE's own forces): the same update as
-a permanent force, to round-off, as long as NewtonIntegrator has no damping (the stepper uses
-the API otherwise). The caller holds the State wrappers (shared_ptrs) while it uses their
-addresses.
+(``se3.position``), velocity (``vel``) and angular velocity (``angVel``), three doubles each
+(the velocity dampings of :mod:`yade_scripts.hooks` scale the last two in place). The State's
+address is the one YADE's ``repr`` names; the offsets are found by writing a sentinel through
+the API and finding its bytes inside the object's own heap block (then the old value is written
+back and the bytes must be restored), in a forked child first (a wrong layout can only crash
+the child). Then every body is read both ways and must agree; :meth:`RawStates.verify` repeats
+that check when asked (the stepper does every ``VERIFY_EVERY`` steps) and the stepper falls
+back to the API on a disagreement. Reads happen between steps (YADE idle); the kick (v += dt F
+/ m on the free axes) happens inside the step, in a ``PyRunner`` between the InteractionLoop
+(which reads v_{n-1/2}) and NewtonIntegrator (which then adds YADE's own forces): the same
+update as a permanent force, to round-off, as long as NewtonIntegrator has no damping (the
+stepper uses the API otherwise). The caller holds the State wrappers (shared_ptrs) while it
+uses their addresses.
 """
 
 from __future__ import annotations
@@ -74,6 +75,15 @@ def _read_xyz(addr, off, out):
 
 
 @njit(cache=True)
+def _scale(addr, off, n_comp, factor):
+    """Components 0..n_comp-1 of the Vector3r at ``off`` of every body times ``factor``."""
+    for k in range(addr.shape[0]):
+        for d in range(n_comp):
+            a = addr[k] + off + 8 * d
+            _store_f64(a, _load_f64(a) * factor)
+
+
+@njit(cache=True)
 def _kick(addr, off_vel, free, idx, force, row0, mass, dt):
     """v += dt (F / m) on the free axes of bodies ``idx`` (force rows row0 + k)."""
     for q in range(idx.shape[0]):
@@ -112,11 +122,12 @@ def _offset(state, name: str, salt: int) -> int:
 
 def _probe(states) -> dict:
     """The layout from the first state, then every state read once from memory."""
-    lay = {"pos": _offset(states[0], "pos", 1), "vel": _offset(states[0], "vel", 2)}
+    lay = {"pos": _offset(states[0], "pos", 1), "vel": _offset(states[0], "vel", 2),
+           "angVel": _offset(states[0], "angVel", 3)}
     addr = np.array([rb.known_address(s) for s in states], np.int64)
     out = np.zeros((len(states), 3))
-    _read_xyz(addr, lay["pos"], out)
-    _read_xyz(addr, lay["vel"], out)
+    for off in lay.values():
+        _read_xyz(addr, off, out)
     return lay
 
 
@@ -126,10 +137,10 @@ _LAYOUT: dict | None = None  # offsets found by the first successful probe of th
 class RawStates:
     """Memory access to the ``State`` objects ``states`` (held here) at the probed offsets."""
 
-    def __init__(self, states, off_pos: int, off_vel: int):
+    def __init__(self, states, off_pos: int, off_vel: int, off_angvel: int):
         self.states = list(states)
         self.addr = np.array([rb.known_address(s) for s in self.states], np.int64)
-        self.off_pos, self.off_vel = int(off_pos), int(off_vel)
+        self.off_pos, self.off_vel, self.off_angvel = int(off_pos), int(off_vel), int(off_angvel)
 
     def read(self, row0, pos, vel, pos_ref) -> float:
         return float(_read(self.addr, self.off_pos, self.off_vel, row0, pos, vel, pos_ref))
@@ -137,17 +148,23 @@ class RawStates:
     def kick(self, free, idx, force, row0, mass, dt) -> None:
         _kick(self.addr, self.off_vel, free, idx, force, row0, mass, dt)
 
+    def scale(self, what: str, n_comp: int, factor: float) -> None:
+        """``vel`` or ``angVel`` components 0..n_comp-1 of every body times ``factor``, in
+        place (between steps: YADE idle)."""
+        _scale(self.addr, self.off_vel if what == "vel" else self.off_angvel, n_comp, factor)
+
     def verify(self) -> str | None:
-        """None if every body's position and velocity read from memory equal the API's."""
+        """None if every body's position, velocity and angular velocity read from memory equal
+        the API's."""
         n = len(self.states)
-        raw_p, raw_v = np.zeros((n, 3)), np.zeros((n, 3))
-        _read_xyz(self.addr, self.off_pos, raw_p)
-        _read_xyz(self.addr, self.off_vel, raw_v)
+        raw = [np.zeros((n, 3)) for _ in range(3)]
+        for off, out in zip((self.off_pos, self.off_vel, self.off_angvel), raw, strict=True):
+            _read_xyz(self.addr, off, out)
         for k, s in enumerate(self.states):
-            p, v = s.pos, s.vel
-            if (tuple(raw_p[k]) != (p[0], p[1], p[2])
-                    or tuple(raw_v[k]) != (v[0], v[1], v[2])):
-                return f"raw state reads disagree with the API (body state {k})"
+            for name, r in zip(("pos", "vel", "angVel"), raw, strict=True):
+                v = getattr(s, name)
+                if tuple(r[k]) != (v[0], v[1], v[2]):
+                    return f"raw state reads disagree with the API (body state {k}, {name})"
         return None
 
 
@@ -170,6 +187,6 @@ def bind(states) -> tuple[RawStates | None, str]:
         if lay is None:
             return None, why
         _LAYOUT = lay
-    reader = RawStates(states, _LAYOUT["pos"], _LAYOUT["vel"])
+    reader = RawStates(states, _LAYOUT["pos"], _LAYOUT["vel"], _LAYOUT["angVel"])
     why = reader.verify()
     return (None, why) if why else (reader, "")
