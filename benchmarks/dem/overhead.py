@@ -24,6 +24,8 @@ machine cannot fake, since both are timed in the same loop), full_scans, note. V
   from Python at all, before any of our work);
 - ``runner_before``: as runner_api with the recorder of commit fcf6eeb (walls' contacts counted
   after every step, attribute reads by ``attrgetter``), for a side-by-side comparison;
+- ``runner_damping_api``: as runner with the velocity dampings through the bulk API (one
+  read and write of every body's state per application) instead of the bodies' memory;
 - ``runner_events_every_50``: as runner with ``run.event_triggers: false`` (no per-step
   triggers; a full bond scan every 50 steps, events carry the step of that scan);
 - ``only_ctrl``, ``only_hooks``, ``only_watch``, ``only_record``: step_loop plus one part of
@@ -100,7 +102,7 @@ def main(argv=None) -> int:
     from yade_scripts import hooks as hk
 
     cfg = specs.load_config()
-    spec = specs.resolve(cfg, "bonded_calibration_biaxial", "s0.01", "quick")
+    spec = specs.resolve(cfg, "bonded_calibration_biaxial", "s0.005", "quick")
     spec["packing"].update({"width": a.width, "height": a.height})
     if a.bond_model:
         spec["material"]["bond_model"] = a.bond_model
@@ -171,6 +173,18 @@ def main(argv=None) -> int:
             # bonds the API path dropped must leave the raw reader too: bind it afresh
             rec._bind_raw()
 
+    def damping_api(steps):
+        """The runner with its velocity dampings on the bulk-API path (the runner before
+        the dampings scaled the bodies' memory)."""
+        held = [(h, h.raw) for h in hooks if hasattr(h, "raw")]
+        for h, _ in held:
+            h.raw = None
+        try:
+            ours(steps)
+        finally:
+            for h, raw in held:
+                h.raw = raw
+
     def legacy(steps, every):
         for _ in range(steps):
             step = O.iter
@@ -208,6 +222,7 @@ def main(argv=None) -> int:
            "runner_events_every_50": lambda s: ours(s, triggers=False),
            "runner_api": lambda s: ours(s, api=True),
            "runner_before": lambda s: ours(s, before=True),
+           "runner_damping_api": damping_api,
            # one part of the runner's work at a time on top of step_loop (attribution)
            **{f"only_{p}": (lambda s, p=p: ours(s, parts=(p,))) for p in ALL},
            "legacy": lambda s: legacy(s, 50),
