@@ -169,12 +169,15 @@ scenes:
             max_steps: 200000, max_wall_s: 3600}
       guards: {max_speed: 5.0}
     presets:
-      # CI: a 2 x 2 cm block (~250 discs), notch 3 x 5 mm, 8 mm travel: ~15k steps
+      # CI: a 2 x 2 cm block (~290 discs), notch 3 x 5 mm, piston at 10 cm/s, 4 mm travel:
+      # ~4800 steps
       smoke:
         packing: {width: 0.02, height: 0.02, r_min: 4.0e-4, r_max: 8.0e-4}
-        pump: {notch_width: 0.003, notch_depth: 0.005, column_height: 0.012, travel: 0.006}
+        pump: {notch_width: 0.003, notch_depth: 0.005, column_height: 0.012,
+               piston_speed: 0.1, ramp_time: 0.005, travel: 0.004}
         fluid: {dx: 1.0e-3}
-        run: {record_every: 50, progress_seconds: 5}
+        material: {dt_factor: 0.8}
+        run: {record_every: 50, snapshot_every: 500, progress_seconds: 5}
       # quick: dx = 1 mm, so the notch is 8 mm deep (a multiple of dx; tip at 42 mm)
       quick:
         pump: {notch_depth: 0.008}

@@ -21,10 +21,12 @@
   piston).
 
 The run lasts ``pump.ramp_time / 2 + pump.travel / pump.piston_speed`` [s]. Records: the
-piston's position and the fluid's force on it (per depth; its pressure = force / notch width),
+piston's position and the fluid's force on it (per depth; its pressure = force / notch width)
+and on the whole pump (piston + column borders: ``pump_pressure``, the pump's push),
 the mean fluid pressure in the notch (fluid below the block top), the fluid volume against the
 swept volume, the fluid particles that left the notch through the rock (``n_outside``: centre
-more than one particle radius beyond the original notch walls or bottom), on top of the
+more than one particle radius beyond the original notch walls or bottom) or through the pump
+(``n_escaped``: above the piston or in the column's borders), on top of the
 common fluid records (scenes/ch6_dem.py).
 """
 
@@ -231,8 +233,9 @@ def hooks_sph_hydrofrac(spec, info, O) -> list:
 class HydrofracStepper(cd.DemTypeStepper):
     """The pump: piston motion and its records (see module doc)."""
 
-    extra_columns = ("piston_y", "piston_force", "piston_pressure", "notch_pressure",
-                     "n_notch", "swept_volume", "n_outside")
+    extra_columns = ("piston_y", "piston_force", "piston_pressure", "pump_force",
+                     "pump_pressure", "notch_pressure", "n_notch", "swept_volume", "n_outside",
+                     "n_escaped")
 
     def __init__(self, spec, info, O):
         from sph_plugin.state import BOUNDARY, FLUID, ParticleState, make_particles
@@ -250,6 +253,10 @@ class HydrofracStepper(cd.DemTypeStepper):
         n_f, n_s = len(sites["fluid"]), len(sites["sides"])
         self.piston_rows = np.arange(n_f + n_s, n_f + n_s + len(sites["piston"]),
                                      dtype=np.int64)
+        # the whole pump: piston and column borders. The fluid at the piston's corners pushes
+        # up on the borders beside the piston too (the kernel reaches 3 dx): with a column 3-4
+        # particles wide the piston rows alone carried ~70 % of p x width (smoke runs)
+        self.pump_rows = np.arange(n_f, n_f + n_s + len(sites["piston"]), dtype=np.int64)
         w, h = g["width"], g["height"]
         cfg = cd.sph_config(spec, plan, (-0.5 * w, -0.5 * h),
                             (1.5 * w, g["y_fluid_top"] + 4 * g["layers"] * dx))
@@ -260,6 +267,8 @@ class HydrofracStepper(cd.DemTypeStepper):
         self.y_p0 = float(self.br.state.x[self.piston_rows, 1].min())
         self._pf = np.zeros(2)
         self._pf_sum = np.zeros(2)
+        self._uf = np.zeros(2)
+        self._uf_sum = np.zeros(2)
         self._pf_n = 0
 
     def piston_speed(self, t: float) -> float:
@@ -275,7 +284,9 @@ class HydrofracStepper(cd.DemTypeStepper):
         from coupling.dem_type import row_force
 
         row_force(br.state.m, br.acc, self.piston_rows, self._pf)
+        row_force(br.state.m, br.acc, self.pump_rows, self._uf)
         self._pf_sum += self._pf
+        self._uf_sum += self._uf
         self._pf_n += 1
 
     def record_extra(self, row: dict) -> None:
@@ -285,21 +296,27 @@ class HydrofracStepper(cd.DemTypeStepper):
         notch = x[:, 1] < g["top"]
         y_p = float(s.x[self.piston_rows, 1].min())
         fy = self._pf_sum[1] / self._pf_n if self._pf_n else float(self._pf[1])
+        uy = self._uf_sum[1] / self._pf_n if self._pf_n else float(self._uf[1])
         self._pf_sum[:] = 0.0
+        self._uf_sum[:] = 0.0
         self._pf_n = 0
         r_s = 0.5 * g["dx"]
         outside = ((x[:, 1] < g["tip0"] - r_s)
                    | ((x[:, 1] < g["top"])
                       & (np.abs(x[:, 0] - g["xc"]) > 0.5 * g["notch_width"] + r_s)))
+        # fluid above the piston's lowest row or inside the column's borders: through the pump
+        xc, half = g["xc"], 0.5 * g["notch_width"]
+        escaped = (x[:, 1] > y_p) | ((x[:, 1] > g["top"]) & (np.abs(x[:, 0] - xc) > half))
         row.update({
             "piston_y": y_p,
             # fluid force on the piston per depth [N/m] (mean over the record interval) and
             # the pressure it implies [Pa]
             "piston_force": float(fy), "piston_pressure": float(fy / g["notch_width"]),
+            "pump_force": float(uy), "pump_pressure": float(uy / g["notch_width"]),
             "notch_pressure": float(s.p[:n][fl][notch].mean()) if notch.any() else np.nan,
             "n_notch": int(notch.sum()),
             "swept_volume": float(cd.DEPTH * (self.y_p0 - y_p) * g["notch_width"]),
-            "n_outside": int(outside.sum())})
+            "n_outside": int(outside.sum()), "n_escaped": int(escaped.sum())})
 
 
 def stepper_sph_hydrofrac(spec, info, O) -> HydrofracStepper:
