@@ -56,6 +56,7 @@ include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/calibration.smk"
 include: "workflow/rules/ch6_pure_shear.smk"
+include: "workflow/rules/ch6.smk"
 include: "workflow/rules/ch7.smk"
 include: "workflow/rules/ch8.smk"
 include: "workflow/rules/ch9.smk"
@@ -78,6 +79,7 @@ rule all:
         "results/tables/viscosity_6_3.csv",
         "results/figures/fig_6_6.png",
         "results/figures/fig_6_7.png",
+        rules.ch6.input,
         rules.ch7.input,
         rules.ch8.input,
         rules.ch9.input,

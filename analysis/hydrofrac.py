@@ -211,3 +211,57 @@ def link_components(xy: np.ndarray, link: float) -> np.ndarray:
     pairs = cKDTree(p).query_pairs(link, output_type="ndarray")
     g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(p), len(p)))
     return connected_components(g, directed=False)[1]
+
+
+def tip_speed(tips: pd.DataFrame) -> float:
+    """Mean propagation speed [m/s] of a tip series: the final depth over the time from the
+    first break of the crack (the first row with ``n_crack`` > 0) to the first time the tip
+    was at its final depth (a crack that stopped is not slowed by its pause after stopping);
+    NaN without a crack or depth."""
+    if not len(tips) or not (tips["n_crack"] > 0).any():
+        return float("nan")
+    d = tips["depth"].to_numpy(float)
+    t = tips["time"].to_numpy(float)
+    t0 = t[np.flatnonzero(tips["n_crack"].to_numpy() > 0)[0]]
+    t1 = t[np.flatnonzero(d >= d[-1])[0]]
+    return float(d[-1] / (t1 - t0)) if d[-1] > 0 and t1 > t0 else float("nan")
+
+
+def run_summary(events: pd.DataFrame, geometry: dict, r_min: float, r_max: float, dt: float,
+                steps, frame_steps: int, fluid_xy: np.ndarray,
+                fluid_step: int) -> tuple[dict, pd.DataFrame]:
+    """``(summary, tips)`` of one hydrofracturing run (Figs 6-15 .. 6-17).
+
+    ``geometry``: the scene's (``xc, notch_width, tip0, dx``; block bottom y = 0, the
+    packing's); discs of radii ``r_min .. r_max`` [m]; ``steps``: the record steps of the run
+    (the tip series is evaluated on them); ``fluid_xy`` [m]: the fluid particles at step
+    ``fluid_step`` (the crack shape of Fig 6-17). Choices (docs/results/ch6_5.md): crack link
+    2.5 mean radii (neighbouring bond midpoints), arrival within 2 r_max of the bottom (the
+    bottom row of bonds), a frame every ``frame_steps`` advances when the tip moved by more
+    than one mean radius, two advances separated by fewer than 2 still frames are one stage,
+    crack opening in bins of one fluid spacing."""
+    r_mean = 0.5 * (float(r_min) + float(r_max))
+    g = geometry
+    tip0, dx = float(g["tip0"]), float(g["dx"])
+    crack = crack_events(events, float(g["xc"]), 0.5 * float(g["notch_width"]), tip0,
+                         2.5 * r_mean)
+    steps = np.asarray(steps, dtype=np.int64)
+    tips = tip_series(crack, tip0, dt, steps=steps)
+    last = int(steps.max()) if len(steps) else 0
+    frames = tip_series(crack, tip0, dt, steps=np.arange(0, last + 1, int(frame_steps)))
+    stages = propagation_stages(frames["depth"], r_mean, 2)
+    at = tip_series(crack, tip0, dt, steps=[int(fluid_step)])
+    shape = crack_shape(float(at["tip_y"].iloc[0]), tip0, fluid_xy, 0.5 * dx, dx * dx, dx)
+    summary = {
+        "n_events": int(len(events)), "n_crack": int(len(crack)),
+        "first_crack_time": (float(crack["joined"].min() * dt) if len(crack)
+                             else float("nan")),
+        "tip_y_final": float(tips["tip_y"].iloc[-1]) if len(tips) else tip0,
+        "depth_final": float(tips["depth"].iloc[-1]) if len(tips) else 0.0,
+        "depth_max": tip0, "tip_speed": tip_speed(tips),
+        "arrival_time": arrival_time(tips, 0.0, 2.0 * float(r_max)),
+        "n_stages": int(stages["n_stages"]), "n_frames": int(len(frames)),
+        "shape_step": int(fluid_step), "shape_time": float(fluid_step * dt),
+        **{f"crack_{k}": v for k, v in shape.items()},
+    }
+    return summary, tips

@@ -44,3 +44,22 @@ def snapshot_paths(run_dir) -> list[Path]:
 
 def load_snapshots(run_dir) -> list[dict]:
     return [load_snapshot(p) for p in snapshot_paths(run_dir)]
+
+
+def fluid_snapshot_paths(run_dir) -> list[Path]:
+    """``snapshots/fluid_<step>.npz`` (SPH scenes of ch. 6.4/6.5) sorted by step."""
+    paths = Path(run_dir, "snapshots").glob("fluid_*.npz")
+    return sorted(paths, key=lambda p: int(re.search(r"fluid_(\d+)", p.name).group(1)))
+
+
+def load_fluid(path, kind: int | None = 0) -> dict:
+    """One fluid snapshot: ``step, time, x, v, rho, p, kind``, only the particles of ``kind``
+    (0 = fluid; None: all, the SPH borders included)."""
+    with np.load(path) as z:
+        d = {k: z[k] for k in z.files}
+    if kind is not None:
+        m = d["kind"] == kind
+        for k in ("x", "v", "rho", "p", "kind"):
+            d[k] = d[k][m]
+    d["step"] = int(d["step"])
+    return d

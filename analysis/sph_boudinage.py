@@ -94,3 +94,21 @@ def boudin_summary(snap: dict, fluid_xy: np.ndarray, layer_thickness: float,
         else float("nan"),
     }
     return summary, blocks
+
+
+def wall_strains(series: pd.DataFrame) -> pd.DataFrame:
+    """``step, time, eps_xx, eps_yy`` (engineering: eps_xx = W/W0 - 1, eps_yy = 1 - H/H0)
+    from the walls' inner faces of a run's time series (``left/right/bottom/top_pos``)."""
+    w = series["right_pos"] - series["left_pos"]
+    h = series["top_pos"] - series["bottom_pos"]
+    return pd.DataFrame({"step": series["step"], "time": series["time"],
+                         "eps_xx": w / w.iloc[0] - 1.0, "eps_yy": 1.0 - h / h.iloc[0]})
+
+
+def displacement_x(snap: dict, first: dict) -> np.ndarray:
+    """Horizontal displacement [m] of each disc of ``snap`` since ``first`` (matched by id;
+    Fig 6-10's colouring)."""
+    x0 = dict(zip(np.asarray(first["ids"]).tolist(), np.asarray(first["pos"])[:, 0],
+                  strict=True))
+    return np.array([p - x0[i] for i, p in zip(np.asarray(snap["ids"]).tolist(),
+                                               np.asarray(snap["pos"])[:, 0], strict=True)])

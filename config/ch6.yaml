@@ -174,9 +174,10 @@ scenes:
       smoke:
         packing: {width: 0.02, height: 0.02, r_min: 4.0e-4, r_max: 8.0e-4}
         pump: {notch_width: 0.003, notch_depth: 0.005, column_height: 0.012,
-               piston_speed: 0.1, ramp_time: 0.005, travel: 0.004}
+               piston_speed: 0.1, ramp_time: 0.005, travel: 0.004, frame_steps: 250}
         fluid: {dx: 1.0e-3}
         material: {dt_factor: 0.8}
+        # tip frames every 250 steps: ~19 frames over the ~4600-step smoke run
         run: {record_every: 50, snapshot_every: 500, progress_seconds: 5}
       # quick: dx = 1 mm, so the notch is 8 mm deep (a multiple of dx; tip at 42 mm)
       quick:
@@ -186,7 +187,7 @@ scenes:
         packing: {r_min: 2.5e-4, r_max: 5.0e-4}
         fluid: {dx: 5.0e-4}
     preset_variants:
-      smoke: [mu0.5.s1]
+      smoke: [mu0.01.s1, mu0.5.s1]
     grids:
       - name: "mu{mu}.s{seed}"
         axes:
@@ -242,11 +243,11 @@ scenes:
         geometry: {matrix_thickness: 0.012}
         fluid: {dx: 5.0e-4}
     preset_variants:
-      smoke: [mu1.s1]
+      smoke: [mu1.s1, mu10.s1]
     grids:
       - name: "mu{mu}.s{seed}"
         axes:
           mu: {key: fluid.viscosity, values: [0.5, 1.0, 2.0, 5.0, 10.0]}
           seed: {key: seed, values: [1, 2, 3]}
         preset_values:
-          smoke: {mu: [1.0], seed: [1]}
+          smoke: {mu: [1.0, 10.0], seed: [1]}

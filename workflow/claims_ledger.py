@@ -17,6 +17,7 @@ import pandas as pd
 
 # chapter -> its claims table (written by that chapter's rules); adding a chapter is one line
 CHAPTER_CLAIMS = {
+    "ch6": "results/claims/ch6.csv",
     "ch7": "results/claims/ch7.csv",
     "ch8": "results/claims/ch8.csv",
     "ch9": "results/claims/ch9.csv",

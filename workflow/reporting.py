@@ -20,7 +20,7 @@ from snakemake.io import report
 
 CATEGORIES = {
     "calibration": "5 Calibration",
-    "ch6": "6.3 Coupled SPH-DEM viscosity",
+    "ch6": "6 Coupled SPH-DEM (viscosity, boudinage, hydrofracturing)",
     "ch7": "7 Oblique boudinage (DEM)",
     "ch8": "8 Boudinage in simple and sub-simple shear (DEM)",
     "ch9": "9 Comparisons",

@@ -1,0 +1,162 @@
+# Issue 14 (thesis 6.4, 6.5): SPH-DEM boudinage and hydraulic fracturing against the fluid
+# viscosity. The runs are the `simulate` rule's (scenes ch6_boudinage, ch6_hydrofrac, variants
+# of the preset); per-run tables in results/tables/ch6/<scene>/<variant>/, the chapter's run and
+# cost tables, the claims results/claims/ch6.csv and figures fig_6_09 .. fig_6_17.
+
+CH6_BOUD, CH6_HF = "ch6_boudinage", "ch6_hydrofrac"
+CH6_VAR = {s: specs.preset_variants(config, s, PRESET) for s in (CH6_BOUD, CH6_HF)}
+
+
+def ch6_pick(scene, viscosities=None, seed=1):
+    """Variants of the preset of ``scene`` with ``seed`` (and a viscosity in ``viscosities``),
+    by viscosity; Figs 6-10 and 6-13 fall back to the nearest viscosity the preset runs."""
+    vs = [v for v in CH6_VAR[scene] if RUNS[(scene, v)]["seed"] == seed]
+    mu = {v: RUNS[(scene, v)]["fluid"]["viscosity"] for v in vs}
+    if viscosities is not None:
+        vs = [v for v in vs if mu[v] in viscosities]
+    return sorted(vs, key=mu.get)
+
+
+def ch6_nearest(scene, viscosity):
+    vs = ch6_pick(scene)
+    return min(vs, key=lambda v: abs(RUNS[(scene, v)]["fluid"]["viscosity"] - viscosity))
+
+
+def ch6_summaries(scene):
+    return [f"results/tables/ch6/{scene}/{v}/summary.json" for v in CH6_VAR[scene]]
+
+
+# the runs Figs 6-9/6-10 (mu = 1) and 6-12/6-13 (mu = 0.5) show; Fig 6-14: four viscosities
+CH6_FIG_RUN = {"09": (CH6_BOUD, ch6_nearest(CH6_BOUD, 1.0)),
+               "10": (CH6_BOUD, ch6_nearest(CH6_BOUD, 1.0)),
+               "12": (CH6_HF, ch6_nearest(CH6_HF, 0.5)),
+               "13": (CH6_HF, ch6_nearest(CH6_HF, 0.5))}
+CH6_FIG_14 = ch6_pick(CH6_HF, (0.001, 0.01, 0.1, 1.0))
+if len(CH6_FIG_14) < 4:  # presets without the four: the first four viscosities they run
+    CH6_FIG_14 = ch6_pick(CH6_HF)[:4]
+
+
+def ch6_state_metas(wc):
+    """meta.json of the runs a state figure (6-09 .. 6-14) draws."""
+    if wc.n == "11":
+        return PATHS.scene_run_files(CH6_BOUD, ch6_pick(CH6_BOUD), "meta.json")
+    if wc.n == "14":
+        return PATHS.scene_run_files(CH6_HF, CH6_FIG_14, "meta.json")
+    scene, variant = CH6_FIG_RUN[wc.n]
+    return PATHS.scene_run_files(scene, [variant], "meta.json")
+
+
+localrules:
+    ch6,
+
+
+rule ch6:
+    # everything of chapters 6.4 and 6.5 at the chosen preset
+    input:
+        "results/claims/ch6.csv",
+        "results/tables/ch6_runs.csv",
+        "results/tables/ch6_cost.csv",
+        [f"results/figures/fig_6_{n:02d}.png" for n in range(9, 18)],
+
+
+# the run's files a per-run analysis reads
+CH6_RUN_FILES = {"spec": PATHS.run_path("spec.json"), "meta": PATHS.run_path("meta.json"),
+                 "events": PATHS.run_path("events.csv"),
+                 "series": PATHS.run_path("timeseries.csv"),
+                 "snapshots": PATHS.run_path("snapshots")}
+
+
+rule ch6_hydrofrac_analysis:
+    input:
+        **CH6_RUN_FILES,
+    output:
+        summary="results/tables/ch6/{scene}/{variant}/summary.json",
+        tips="results/tables/ch6/{scene}/{variant}/tips.csv",
+    wildcard_constraints:
+        scene=CH6_HF,
+    log:
+        "results/tables/ch6/{scene}/{variant}/analysis.log",
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    script:
+        "../scripts/ch6/hydrofrac_run.py"
+
+
+rule ch6_boudinage_analysis:
+    input:
+        **CH6_RUN_FILES,
+    output:
+        summary="results/tables/ch6/{scene}/{variant}/summary.json",
+        blocks="results/tables/ch6/{scene}/{variant}/blocks.csv",
+    wildcard_constraints:
+        scene=CH6_BOUD,
+    log:
+        "results/tables/ch6/{scene}/{variant}/analysis.log",
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    script:
+        "../scripts/ch6/boudinage_run.py"
+
+
+rule ch6_tables:
+    input:
+        summaries=ch6_summaries(CH6_BOUD) + ch6_summaries(CH6_HF),
+    output:
+        runs="results/tables/ch6_runs.csv",
+        cost=REPORT.table("results/tables/ch6_cost.csv", "ch6 cost", "ch6", "table_ch6_cost",
+                          scenes=[CH6_BOUD, CH6_HF], sub="Cost"),
+        claims="results/claims/ch6.csv",
+    log:
+        "results/tables/ch6_tables.log",
+    script:
+        "../scripts/ch6/tables.py"
+
+
+rule fig_6_states:
+    # set-up (6-09, 6-12), evolution (6-10 at mu = 1, 6-13 at mu = 0.5), the viscosity series
+    # (6-11: seed 1 at the comparison state; 6-14: four viscosities at the Fig 6-17 step)
+    input:
+        unpack(run_inputs(ch6_state_metas)),
+        events=lambda wc: [str(Path(m).with_name("events.csv")) for m in ch6_state_metas(wc)],
+    output:
+        REPORT.figure("results/figures/fig_6_{n}.png", "6-{n}", "ch6", "fig_6_states"),
+    wildcard_constraints:
+        n="09|1[01234]",
+    params:
+        family=lambda wc: "boudinage" if wc.n in ("09", "10", "11") else "hydrofrac",
+        mode=lambda wc: {"09": "setup", "12": "setup", "10": "evolution",
+                         "13": "evolution"}.get(wc.n, "series"),
+        title=lambda wc: {
+            "09": "Fig 6-9: three-layer boudinage set-up",
+            "10": f"Fig 6-10: evolution, {CH6_FIG_RUN['10'][1]} (layer coloured by u_x)",
+            "11": "Fig 6-11: the viscosity series at the comparison strain (seed 1)",
+            "12": "Fig 6-12: hydraulic fracturing set-up (notch, pump, piston)",
+            "13": f"Fig 6-13: evolution, {CH6_FIG_RUN['13'][1]} (red: discs that lost a bond)",
+            "14": "Fig 6-14: four viscosities at one step (seed 1)"}[wc.n],
+    log:
+        "results/figures/fig_6_{n}.log",
+    script:
+        "../scripts/ch6/fig_states.py"
+
+
+rule fig_6_crack:
+    # 6-15 tip depth against time, 6-16 arrival time against viscosity, 6-17 aspect ratio
+    input:
+        summaries=ch6_summaries(CH6_HF),
+        tips=[f"results/tables/ch6/{CH6_HF}/{v}/tips.csv" for v in CH6_VAR[CH6_HF]],
+    output:
+        REPORT.figure("results/figures/fig_6_{n}.png", "6-{n}", "ch6", "fig_6_crack",
+                      scenes=[CH6_HF]),
+    wildcard_constraints:
+        n="1[567]",
+    params:
+        mode=lambda wc: {"15": "tip", "16": "arrival", "17": "aspect"}[wc.n],
+        title=lambda wc: {"15": "Fig 6-15: crack tip depth against time",
+                          "16": "Fig 6-16: time to reach the model bottom",
+                          "17": "Fig 6-17: crack aspect ratio against viscosity"}[wc.n],
+    log:
+        "results/figures/fig_6_{n}.log",
+    script:
+        "../scripts/ch6/fig_crack.py"
