@@ -118,7 +118,8 @@ def test_hydrofrac_claims_never_arrived_counts_as_latest_and_one_seed_is_listed(
         for s in ((1, 2, 3) if mu < 5 else (1,)):
             rows.append({"viscosity": mu, "seed": s, "arrival_time": t + 0.001 * s,
                          "tip_speed": 1.0 / t if np.isfinite(t) else 0.5,
-                         "crack_length": 0.04 - mu / 1000 + 0.01 * s, "crack_opening": 0.004 - mu / 1000,
+                         "crack_length": 0.04 - mu / 1000 + 0.01 * s,
+                         "crack_opening": 0.004 - mu / 1000,
                          "crack_aspect_ratio": 10.0, "n_stages": 1 + int(mu >= 1)
                          + (s == 3)})
     c = by_id(cc.hydrofrac_claims(pd.DataFrame(rows)))
