@@ -18,7 +18,10 @@ horizontal (angle 0):
   "the matrix flows into the cracks";
 - **structure type**: :func:`analysis.structure.classify_structure` (intact,
   pinch-and-swell, drawn, torn, domino) from the block count, the necks and the thinnest
-  station of the layer (:func:`analysis.blocks.thickness_profile`).
+  station of the layer (:func:`analysis.blocks.thickness_profile`), except a layer whose
+  blocks hold fewer than ``min_in_blocks`` of its discs: ``fragmented`` (the rest are loose
+  discs and fragments below ``min_size``; a layer three or four discs thick torn into such
+  pieces would otherwise read as one thinned block, i.e. pinch-and-swell).
 """
 
 from __future__ import annotations
@@ -30,6 +33,7 @@ from analysis.blocks import find_blocks, neck_thickness, separations, thickness_
 from analysis.structure import classify_structure
 
 LAYER_TAG = 1
+FRAGMENTED = "fragmented"
 
 
 def fluid_in_gaps(blocks: pd.DataFrame, fluid_xy: np.ndarray, min_gap: float) -> np.ndarray:
@@ -51,16 +55,17 @@ def fluid_in_gaps(blocks: pd.DataFrame, fluid_xy: np.ndarray, min_gap: float) ->
 
 
 def boudin_summary(snap: dict, fluid_xy: np.ndarray, layer_thickness: float,
-                   fluid_radius: float, min_size: int = 5,
-                   neck_ratio: float = 0.1) -> tuple[dict, pd.DataFrame]:
+                   fluid_radius: float, min_size: int = 5, neck_ratio: float = 0.1,
+                   min_in_blocks: float = 0.8) -> tuple[dict, pd.DataFrame]:
     """``(summary, blocks)`` of one state (see module doc). ``layer_thickness`` [m]: the
     initial one; ``fluid_radius`` [m]: the fluid particles' contact radius (dx/2)."""
     pos = np.asarray(snap["pos"], float)[:, :2]
     rad = np.asarray(snap["radius"], float)
     tag = np.asarray(snap["tag"])
     layer = tag == LAYER_TAG
-    _, blocks = find_blocks(snap["ids"], pos, rad, tag, snap["bonds"], LAYER_TAG, 0.0,
-                            min_size)
+    labels, blocks = find_blocks(snap["ids"], pos, rad, tag, snap["bonds"], LAYER_TAG, 0.0,
+                                 min_size)
+    in_blocks = float((np.asarray(labels)[layer] >= 0).mean()) if layer.any() else 0.0
     n = len(blocks)
     necks = neck_thickness(blocks, pos, rad, layer, 0.0) if n > 1 else np.zeros(0)
     gaps = separations(blocks)
@@ -87,7 +92,9 @@ def boudin_summary(snap: dict, fluid_xy: np.ndarray, layer_thickness: float,
                             else float("nan")),
         "n_necks": int(necked.sum()),
         "necked_fraction": float(necked.mean()) if len(necks) else float("nan"),
-        "structure": struct["type"],
+        "structure": struct["type"] if in_blocks >= min_in_blocks else FRAGMENTED,
+        "structure_rule": struct.get("rule"),
+        "in_blocks_fraction": in_blocks,
         "min_thickness_ratio": struct["min_thickness_ratio"],
         "layer_length": float((pos[layer, 0] + rad[layer]).max()
                               - (pos[layer, 0] - rad[layer]).min()) if layer.any()

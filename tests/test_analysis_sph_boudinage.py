@@ -78,3 +78,17 @@ def test_intact_layer_is_one_block():
     assert s["n_blocks"] == 1 and s["structure"] == "intact" and s["n_gaps"] == 0
     assert s["min_thickness_ratio"] == pytest.approx(1.0)
     assert s["layer_length"] == pytest.approx(2 * R + 19 * STEP)
+
+
+def test_layer_torn_into_fragments_is_fragmented_not_pinch_and_swell():
+    # one block of 8 columns (24 discs) and 10 pairs of discs (20 discs, below min_size)
+    frags = [(0.006 + 0.003 * k, 1) for k in range(10)]
+    snap = layer([(0.0, 8)] + frags, rows=2)
+    s, _ = boudin_summary(snap, np.zeros((0, 2)), 2 * R + STEP, 0.5e-3)
+    assert s["n_blocks"] == 1
+    assert s["in_blocks_fraction"] == pytest.approx(16 / 36)
+    assert s["structure"] == "fragmented"
+    # the same block alone: one block holding the whole layer is not fragmented
+    alone, _ = boudin_summary(layer([(0.0, 8)], rows=2), np.zeros((0, 2)), 2 * R + STEP,
+                              0.5e-3)
+    assert alone["in_blocks_fraction"] == 1.0 and alone["structure"] != "fragmented"
