@@ -77,7 +77,8 @@ for ax in list(axes.flat)[n:]:
     ax.set_visible(False)
 if family == "boudinage":
     sm_ = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(-scale * 1e3, scale * 1e3))
-    fig.colorbar(sm_, ax=axes, shrink=0.8, label="horizontal displacement [mm]")
+    fig.colorbar(sm_, ax=axes, shrink=0.6, location="bottom",
+                 label="horizontal displacement of the layer [mm]")
 sp = specs[0]
 fig.suptitle(f"{sm.params.title}\n{sp['preset']}: axes in mm", fontsize=8)
 fig.savefig(sm.output[0], dpi=150)
