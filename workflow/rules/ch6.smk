@@ -51,8 +51,12 @@ localrules:
 
 
 rule ch6:
-    # everything of chapters 6.4 and 6.5 at the chosen preset
+    # everything of chapter 6 at the chosen preset: the 6.3 verification's table and figures
+    # (ch6_pure_shear.smk; its benchmark and extremes: ch6_all), 6.4 and 6.5
     input:
+        "results/tables/viscosity_6_3.csv",
+        "results/figures/fig_6_6.png",
+        "results/figures/fig_6_7.png",
         "results/claims/ch6.csv",
         "results/tables/ch6_runs.csv",
         "results/tables/ch6_cost.csv",
