@@ -142,7 +142,27 @@ def hydrofrac_claims(runs: pd.DataFrame) -> list[dict]:
     ]
 
 
+def stopped_note(runs: pd.DataFrame) -> str:
+    """'' if every run reached its end, else which runs a guard stopped and why (a run kept
+    with ``run.keep_stopped``: its records end at the stop)."""
+    if "status" not in runs or not (runs["status"] == "stopped").any():
+        return ""
+    st = runs[runs["status"] == "stopped"]
+    causes = "; ".join(f"mu={r.viscosity:g} s{r.seed}: {r.stop_cause}"
+                       for r in st.itertuples())
+    return f"not reproduced: {len(st)} of {len(runs)} runs stopped before their end ({causes})"
+
+
+def with_stops(rows: list[dict], runs: pd.DataFrame) -> list[dict]:
+    """A claim fed by runs that stopped early cannot pass: their series end at the stop."""
+    note = stopped_note(runs)
+    if not note:
+        return rows
+    return [{**r, "measured": f"{note}; {r['measured']}", "pass": False} for r in rows]
+
+
 def claims_table(boudinage: pd.DataFrame, hydrofrac: pd.DataFrame) -> pd.DataFrame:
-    rows = boudinage_claims(boudinage) + hydrofrac_claims(hydrofrac)
+    rows = (with_stops(boudinage_claims(boudinage), boudinage)
+            + with_stops(hydrofrac_claims(hydrofrac), hydrofrac))
     return pd.DataFrame(rows, columns=CLAIM_COLUMNS)
 

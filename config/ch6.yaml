@@ -166,7 +166,10 @@ scenes:
       loading: {confining_stress: 1000.0, wall_mass: 1.0, t0: 500, t1: 500}
       run: {steps: 1, record_every: 100, events_every: 100, snapshot_every: 1000,
             vtk_every: 0, checkpoint_every: 0, keep_checkpoints: 1, progress_seconds: 30,
-            max_steps: 200000, max_wall_s: 3600}
+            max_steps: 200000, max_wall_s: 3600,
+            # a run a guard stops (e.g. the fluid's density band at quick, docs/results) is
+            # this study's result: its claims are reported as not reproduced, with the cause
+            keep_stopped: true}
       guards: {max_speed: 5.0}
     presets:
       # CI: a 2 x 2 cm block (~290 discs), notch 3 x 5 mm, piston at 10 cm/s, 4 mm travel:
@@ -229,7 +232,10 @@ scenes:
                 confining_stress: 2.0, wall_mass: 0.01}
       run: {steps: 1, record_every: 100, events_every: 100, snapshot_every: 1000,
             vtk_every: 0, checkpoint_every: 0, keep_checkpoints: 1, progress_seconds: 30,
-            max_steps: 200000, max_wall_s: 3600}
+            max_steps: 200000, max_wall_s: 3600,
+            # a run a guard stops (e.g. the fluid's density band at quick, docs/results) is
+            # this study's result: its claims are reported as not reproduced, with the cause
+            keep_stopped: true}
       guards: {max_speed: 5.0}
     presets:
       # CI: a 20 x 3.2 mm layer between 4 mm matrix layers, to eps_yy = 0.1

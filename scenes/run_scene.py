@@ -5,7 +5,10 @@ Usage: python scenes/run_scene.py --spec SPEC.json --packing PACKING.npz --out R
 
 Exit codes: 0 reached the target step (or was already complete); 2 bad input; 3 diverged (a
 guard fired); 4 step or wall-time budget exceeded; 1 any other exception. On failure the partial
-outputs stay in RUN_DIR/work/ and RUN_DIR/FAILED.json names the cause.
+outputs stay in RUN_DIR/work/ and RUN_DIR/FAILED.json names the cause. With ``run.keep_stopped``
+a guard's stop is the run's result instead (exit 0, meta.json ``status: stopped`` and
+``stop_cause``, the files up to the stop and a snapshot of the stop step): for scenes whose
+instability is itself what a study reports (a claim not reproduced because its runs stop).
 
 Two stages: a spec with ``continue_from`` starts from the first stage's final state
 (``--state RUN1/snapshots/final_state.yade.gz``, written by a run with ``run.save_state``):
@@ -14,7 +17,7 @@ controllers and hooks; steps and times of the run files count from the stage's s
 
 Resume: checkpoints are written every ``run.checkpoint_every`` steps to RUN_DIR/work/checkpoints;
 a re-run loads the latest one instead of starting over. A run whose meta.json says ``completed``
-for the same spec is not recomputed.
+(or ``stopped``) for the same spec is not recomputed.
 """
 
 from __future__ import annotations
@@ -330,9 +333,20 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int,
     if loop.stage_step == 0:
         rec.record(0)
         rec.snapshot(0)
+    stop_cause = None  # a guard's cause, when run.keep_stopped makes a stopped run a result
     try:
         while loop.stage_step < target:
-            step = loop.step()
+            try:
+                step = loop.step()
+            except Exception as exc:
+                if not (r.get("keep_stopped") and (isinstance(exc, Diverged)
+                                                   or getattr(exc, "diverged", False))):
+                    raise
+                stop_cause = f"{type(exc).__name__}: {exc}"
+                print(f"[run] STOPPED at step {loop.stage_step} ({stop_cause}); kept as the "
+                      "run's result (run.keep_stopped)", flush=True)
+                rec.snapshot(loop.stage_step)
+                break
             if ck_every and step % ck_every == 0 and step < target:
                 rec.flush()
                 name = f"ckpt_{step:09d}"
@@ -364,19 +378,22 @@ def run(spec: dict, packing_path: Path, out: Path, threads: int,
         rec.flush()
         rec.close()
     prog(loop.stage_step, force=True)
-    if loop.stage_step != target:
+    if loop.stage_step != target and stop_cause is None:
         raise RuntimeError(f"stopped at step {loop.stage_step}, target {target}")
-    if r.get("save_state"):
+    if r.get("save_state") and stop_cause is None:
         with in_yade(stepper):
             save_state(O, work / "snapshots", spec, info, rec, target)
     wall = time.time() - t_start
     return {
-        "status": "completed",
+        "status": "completed" if stop_cause is None else "stopped",
+        # why and where a kept run stopped (run.keep_stopped); None for a completed run
+        "stop_cause": stop_cause,
         "steps": int(loop.stage_step),
         "target_steps": target,
         "resumed_from": resume_step,
         "wall_s": wall,
-        "particle_steps_per_s": len(rec.ids) * (target - (resume_step or 0)) / max(wall, 1e-9),
+        "particle_steps_per_s": (len(rec.ids) * (loop.stage_step - (resume_step or 0))
+                                 / max(wall, 1e-9)),
         "n_particles": len(rec.ids),
         "dt": O.dt,
         "critical_dt": loop.critical_dt,
@@ -452,8 +469,9 @@ def execute(a) -> int:
     meta_path = out / "meta.json"
     if meta_path.exists():
         old = json.loads(meta_path.read_text())
-        if old.get("status") == "completed" and old.get("spec_hash") == spec_hash(spec):
-            print(f"[run] {out} already completed: not recomputed", flush=True)
+        if (old.get("status") in ("completed", "stopped")
+                and old.get("spec_hash") == spec_hash(spec)):
+            print(f"[run] {out} already {old['status']}: not recomputed", flush=True)
             return 0
     base = {"spec": spec, "spec_hash": spec_hash(spec), "seed": spec.get("seed"),
             "git_commit": git_commit(), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
@@ -482,7 +500,8 @@ def execute(a) -> int:
         return 1
     write_json(meta_path, {**base, **result, "exit_code": 0})
     shutil.rmtree(work / "checkpoints", ignore_errors=True)
-    print(f"[run] completed {result['steps']} steps in {result['wall_s']:.1f} s", flush=True)
+    print(f"[run] {result['status']} {result['steps']} steps in {result['wall_s']:.1f} s",
+          flush=True)
     return 0
 
 

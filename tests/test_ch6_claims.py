@@ -100,6 +100,23 @@ def test_boudinage_claims_pass_on_a_resolved_trend():
     assert "every step resolved" in c["C6.4-blocks-viscosity"]["measured"]
 
 
+def test_claims_of_runs_that_stopped_cannot_pass_and_name_the_stop():
+    """The same resolved trend as above, one run kept after a guard stopped it
+    (run.keep_stopped): every claim of that family fails and names the run and the cause; the
+    other family's claims are not touched."""
+    runs = boudinage_runs({0.5: 2, 1: 3, 2: 4, 5: 5, 10: 6})
+    runs["status"], runs["stop_cause"] = "completed", ""
+    runs.loc[3, ["status", "stop_cause"]] = ["stopped", "CoupledDiverged: density 0.11"]
+    t = cc.claims_table(runs, pd.DataFrame())
+    assert len(t) == 5 and not t["pass"].any()
+    mu, seed = runs.loc[3, "viscosity"], runs.loc[3, "seed"]
+    assert t["measured"].str.startswith(
+        f"not reproduced: 1 of 15 runs stopped before their end (mu={mu:g} s{seed}: "
+        "CoupledDiverged: density 0.11)").all()
+    runs["status"] = "completed"
+    assert cc.claims_table(runs, pd.DataFrame())["pass"].all()
+
+
 def test_boudinage_claims_fail_on_a_reversed_step_and_one_seed_is_not_resolved():
     c = by_id(cc.boudinage_claims(boudinage_runs({0.5: 2, 1: 4, 2: 3}, structure="drawn")))
     assert not c["C6.4-blocks-viscosity"]["pass"]

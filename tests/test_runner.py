@@ -117,6 +117,27 @@ def test_divergence_stops_with_cause_and_keeps_partial_outputs(small_packing, tm
     assert len(pd.read_csv(out / "work" / "timeseries.csv")) >= 1
 
 
+def test_kept_stop_is_the_runs_result(small_packing, tmp_path):
+    """run.keep_stopped: the same blow-up is the run's result: exit 0, meta.json says where
+    and why it stopped, the files up to the stop are in place (with a snapshot of the stop
+    step), and a re-run does not recompute it."""
+    spec = small_spec(steps=3000)
+    spec["guards"]["max_speed"] = 1e-9
+    spec["run"]["keep_stopped"] = True
+    out = tmp_path / "kept"
+    r = run_scene(spec, small_packing, out)
+    assert r.returncode == 0, r.stdout[-2000:]
+    meta = json.loads((out / "meta.json").read_text())
+    assert meta["status"] == "stopped" and "kinetic blow-up" in meta["stop_cause"]
+    assert 0 < meta["steps"] < meta["target_steps"] == 3000
+    ts = pd.read_csv(out / "timeseries.csv")
+    assert ts["step"].iloc[-1] <= meta["steps"]
+    assert (out / "snapshots" / f"snap_{meta['steps']:09d}.npz").exists()
+    assert not (out / "FAILED.json").exists()
+    r = run_scene(spec, small_packing, out)
+    assert r.returncode == 0 and "already stopped: not recomputed" in r.stdout
+
+
 def _listening_inodes() -> set[str]:
     inodes = set()
     for f in ("/proc/net/tcp", "/proc/net/tcp6", "/proc/net/udp", "/proc/net/udp6"):

@@ -334,6 +334,7 @@ $defs:
           checkpoint_every: {$ref: "#/$defs/step"}
           keep_checkpoints: {type: integer, minimum: 1}
           save_state: {type: boolean, description: "write the final state (O.save) into snapshots/final_state.yade.gz for a second stage (continue_from)"}
+          keep_stopped: {type: boolean, description: "a run that a guard stops (diverged: density band, non-finite state, blow-up) is kept as the run's result (status stopped, stop_cause in meta.json, outputs up to the stop) instead of failing its job"}
           progress_seconds: {$ref: "#/$defs/positive"}
           max_steps: {type: integer, minimum: 1}
           max_wall_s: {$ref: "#/$defs/positive"}

@@ -37,6 +37,8 @@ summary.update({
     "layer_thickness": spec["packing"]["height"], "layer_width": spec["packing"]["width"],
     "n_particles": meta["n_particles"], "particles_sph": meta["particles_sph"],
     "steps": meta["steps"], "dt": meta["dt"], "wall_s": meta["wall_s"],
+    # run.keep_stopped: a run a guard stopped is a result, its claims cannot pass
+    "status": meta["status"], "stop_cause": meta.get("stop_cause") or "",
     "threads": meta["threads"],
 })
 blocks.to_csv(sm.output.blocks, index=False)

@@ -31,6 +31,8 @@ summary.update({
     "seed": spec["seed"], "viscosity": spec["fluid"]["viscosity"],
     "n_particles": meta["n_particles"], "particles_sph": meta["particles_sph"],
     "steps": meta["steps"], "dt": meta["dt"], "wall_s": meta["wall_s"],
+    # run.keep_stopped: a run a guard stopped is a result, its claims cannot pass
+    "status": meta["status"], "stop_cause": meta.get("stop_cause") or "",
     "threads": meta["threads"], "tip0": g["tip0"], "height": g["height"],
     "notch_width": g["notch_width"], "piston_speed": pump["piston_speed"],
 })
