@@ -16,6 +16,7 @@ sys.path.insert(0, str(ROOT))
 from workflow import claims_ledger, extremes_tables, reporting, specs  # noqa: E402, F401
 from workflow.environment import setup_environment, venv_python  # noqa: E402
 from workflow.runs import RunPaths, run_inputs  # noqa: E402, F401 - run_inputs: rules
+from workflow.ch6_runs import BOUDINAGE, HYDROFRAC, Ch6Runs  # noqa: E402, F401 - rules
 
 config.update(specs.with_includes(config, ROOT))
 # the schema (workflow/schemas/config.schema.yaml, its family list from the registry) and every

@@ -3,47 +3,13 @@
 # of the preset); per-run tables in results/tables/ch6/<scene>/<variant>/, the chapter's run and
 # cost tables, the claims results/claims/ch6.csv and figures fig_6_09 .. fig_6_17.
 
-CH6_BOUD, CH6_HF = "ch6_boudinage", "ch6_hydrofrac"
+CH6_BOUD, CH6_HF = BOUDINAGE, HYDROFRAC
 CH6_VAR = {s: specs.preset_variants(config, s, PRESET) for s in (CH6_BOUD, CH6_HF)}
 
 
-def ch6_pick(scene, viscosities=None, seed=1):
-    """Variants of the preset of ``scene`` with ``seed`` (and a viscosity in ``viscosities``),
-    by viscosity; Figs 6-10 and 6-13 fall back to the nearest viscosity the preset runs."""
-    vs = [v for v in CH6_VAR[scene] if RUNS[(scene, v)]["seed"] == seed]
-    mu = {v: RUNS[(scene, v)]["fluid"]["viscosity"] for v in vs}
-    if viscosities is not None:
-        vs = [v for v in vs if mu[v] in viscosities]
-    return sorted(vs, key=mu.get)
-
-
-def ch6_nearest(scene, viscosity):
-    vs = ch6_pick(scene)
-    return min(vs, key=lambda v: abs(RUNS[(scene, v)]["fluid"]["viscosity"] - viscosity))
-
-
-def ch6_summaries(scene):
-    return [f"results/tables/ch6/{scene}/{v}/summary.json" for v in CH6_VAR[scene]]
-
-
-# the runs Figs 6-9/6-10 (mu = 1) and 6-12/6-13 (mu = 0.5) show; Fig 6-14: four viscosities
-CH6_FIG_RUN = {"09": (CH6_BOUD, ch6_nearest(CH6_BOUD, 1.0)),
-               "10": (CH6_BOUD, ch6_nearest(CH6_BOUD, 1.0)),
-               "12": (CH6_HF, ch6_nearest(CH6_HF, 0.5)),
-               "13": (CH6_HF, ch6_nearest(CH6_HF, 0.5))}
-CH6_FIG_14 = ch6_pick(CH6_HF, (0.001, 0.01, 0.1, 1.0))
-if len(CH6_FIG_14) < 4:  # presets without the four: the first four viscosities they run
-    CH6_FIG_14 = ch6_pick(CH6_HF)[:4]
-
-
-def ch6_state_metas(wc):
-    """meta.json of the runs a state figure (6-09 .. 6-14) draws."""
-    if wc.n == "11":
-        return PATHS.scene_run_files(CH6_BOUD, ch6_pick(CH6_BOUD), "meta.json")
-    if wc.n == "14":
-        return PATHS.scene_run_files(CH6_HF, CH6_FIG_14, "meta.json")
-    scene, variant = CH6_FIG_RUN[wc.n]
-    return PATHS.scene_run_files(scene, [variant], "meta.json")
+# the runs the rules read (workflow/ch6_runs.py): variants by viscosity, figure runs, summaries
+CH6_RUNS = Ch6Runs(RUNS, CH6_VAR, PATHS)
+CH6_FIG_RUN = CH6_RUNS.fig_runs()
 
 
 localrules:
@@ -106,7 +72,7 @@ rule ch6_boudinage_analysis:
 
 rule ch6_tables:
     input:
-        summaries=ch6_summaries(CH6_BOUD) + ch6_summaries(CH6_HF),
+        summaries=CH6_RUNS.summaries(CH6_BOUD) + CH6_RUNS.summaries(CH6_HF),
     output:
         runs="results/tables/ch6_runs.csv",
         cost=REPORT.table("results/tables/ch6_cost.csv", "ch6 cost", "ch6", "table_ch6_cost",
@@ -122,8 +88,8 @@ rule fig_6_states:
     # set-up (6-09, 6-12), evolution (6-10 at mu = 1, 6-13 at mu = 0.5), the viscosity series
     # (6-11: seed 1 at the comparison state; 6-14: four viscosities at the Fig 6-17 step)
     input:
-        unpack(run_inputs(ch6_state_metas)),
-        events=lambda wc: [str(Path(m).with_name("events.csv")) for m in ch6_state_metas(wc)],
+        unpack(run_inputs(lambda wc: CH6_RUNS.state_metas(wc.n))),
+        events=lambda wc: [str(Path(m).with_name("events.csv")) for m in CH6_RUNS.state_metas(wc.n)],
     output:
         REPORT.figure("results/figures/fig_6_{n}.png", "6-{n}", "ch6", "fig_6_states"),
     wildcard_constraints:
@@ -148,7 +114,7 @@ rule fig_6_states:
 rule fig_6_crack:
     # 6-15 tip depth against time, 6-16 arrival time against viscosity, 6-17 aspect ratio
     input:
-        summaries=ch6_summaries(CH6_HF),
+        summaries=CH6_RUNS.summaries(CH6_HF),
         tips=[f"results/tables/ch6/{CH6_HF}/{v}/tips.csv" for v in CH6_VAR[CH6_HF]],
     output:
         REPORT.figure("results/figures/fig_6_{n}.png", "6-{n}", "ch6", "fig_6_crack",
