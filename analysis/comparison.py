@@ -121,17 +121,27 @@ def sph_dem_contrast(stiffness: float, break_strain: float, viscosity: float,
                                PURE_SHEAR_FACTOR * float(viscosity), strain_rate)
 
 
-def dem_contrast(cohesion: float, calibrated_strength: float, calibrated_cohesion: float,
-                 macro_viscosity: float, strain_rate: float) -> float:
-    """K of a ch. 7 run (model units). Layer strength: the calibrated uniaxial tensile
-    strength of the bonded material (``results/calibration/materials.csv``, measured at micro
-    cohesion ``calibrated_cohesion``) scaled with the layer's micro ``cohesion`` as the bonds'
-    strength scales (BrittleBeam: the failure stress is C + sigma_N tan phi, so at zero normal
-    stress the strength is proportional to C). Matrix: the calibrated macroscopic viscosity
-    (the slope of sigma_1 - sigma_3 against the pure-shear rate, already eta_ps) at the run's
+def dem_contrast(materials: pd.DataFrame, cohesion: float, bond_model: str,
+                 micro_viscosity: float, strain_rate: float) -> float:
+    """K of a ch. 7 run (model units) from the calibration table ``materials``
+    (``results/calibration/materials.csv``). Layer strength: the calibrated uniaxial tensile
+    strength of the run's ``bond_model`` scaled with its micro ``cohesion`` over the calibrated
+    one (:func:`analysis.boudinage.envelope_for`, as the Mohr diagrams of Fig 7-11 scale it;
+    BrittleBeam fails at C + sigma_N tan phi, so at zero normal stress the strength is
+    proportional to C). Matrix: the calibrated macroscopic viscosity of the quasi-viscous
+    matrix of dashpot ``micro_viscosity`` (row ``quasi_viscous_matrix_alpha<alpha>``: the slope
+    of sigma_1 - sigma_3 against the pure-shear rate, already eta_ps) at the run's
     ``strain_rate`` (engineering extension rate of the model)."""
-    t = float(calibrated_strength) * float(cohesion) / float(calibrated_cohesion)
-    return competency_contrast(t, macro_viscosity, strain_rate)
+    from analysis.boudinage import envelope_for
+
+    t = envelope_for(materials, float(cohesion), prefix=f"bonded_{bond_model}_").tensile
+    name = f"quasi_viscous_matrix_alpha{float(micro_viscosity):g}"
+    row = materials[(materials["material"] == name)
+                    & (materials["property"] == "macro_viscosity")]
+    if len(row) != 1:
+        raise ValueError(f"dem_contrast: no macro_viscosity row for material {name} in the "
+                         f"calibration table (has {sorted(set(materials['material']))})")
+    return competency_contrast(t, float(row["value"].iloc[0]), strain_rate)
 
 
 def contrast_overlap(a, b) -> tuple[float, float] | None:

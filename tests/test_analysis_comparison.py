@@ -28,15 +28,30 @@ def test_sph_dem_contrast_by_hand():
     assert sph_dem_contrast(5e4, 1e-3, 1.0, 0.86) == pytest.approx(50.0 / 3.44, rel=1e-12)
 
 
+MATERIALS = pd.DataFrame([
+    ("bonded_esys_thesis_C0.01", "friction_angle_deg", 37.0),
+    ("bonded_esys_thesis_C0.01", "cohesion", 0.0068),
+    ("bonded_esys_thesis_C0.01", "tensile_strength", 0.0073),
+    ("bonded_brittle_beam_C0.01", "friction_angle_deg", 42.6),
+    ("bonded_brittle_beam_C0.01", "cohesion", 0.0247),
+    ("bonded_brittle_beam_C0.01", "tensile_strength", 0.0265),
+    ("quasi_viscous_matrix_alpha0.1", "macro_viscosity", 4.76),
+    ("quasi_viscous_matrix_alpha0.1", "newtonian_viscosity", 1.19)],
+    columns=["material", "property", "value"])
+
+
 def test_dem_contrast_by_hand():
     # calibrated tensile strength 0.0073 at C = 0.01, macro viscosity 4.76, quick rate 2.5e-4:
     # c = 0.002 -> T = 0.00146, matrix stress 4.76 x 2.5e-4 = 0.00119 -> K = 1.2269
-    assert dem_contrast(0.002, 0.0073, 0.01, 4.76, 2.5e-4) == pytest.approx(0.00146 / 0.00119,
-                                                                            rel=1e-12)
-    assert dem_contrast(0.1, 0.0073, 0.01, 4.76, 2.5e-4) == pytest.approx(61.34453781,
-                                                                          rel=1e-9)
-    # the calibration point itself: K = T_cal / (eta eps_dot)
-    assert dem_contrast(0.01, 0.0073, 0.01, 4.76, 1e-3) == pytest.approx(0.0073 / 0.00476)
+    k = dem_contrast(MATERIALS, 0.002, "esys_thesis", 0.1, 2.5e-4)
+    assert k == pytest.approx(0.00146 / 0.00119, rel=1e-12)
+    assert dem_contrast(MATERIALS, 0.1, "esys_thesis", 0.1, 2.5e-4) == pytest.approx(
+        61.34453781, rel=1e-9)
+    # the run's own bond model: brittle_beam's 0.0265 at C = 0.01, smoke rate 1e-3
+    assert dem_contrast(MATERIALS, 0.01, "brittle_beam", 0.1, 1e-3) == pytest.approx(
+        0.0265 / 0.00476, rel=1e-12)
+    with pytest.raises(ValueError, match="quasi_viscous_matrix_alpha0.4"):
+        dem_contrast(MATERIALS, 0.01, "esys_thesis", 0.4, 1e-3)
 
 
 def test_contrast_refuses_a_non_positive_matrix_stress():
