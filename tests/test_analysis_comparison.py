@@ -99,6 +99,9 @@ def test_rectangularity_comparison_resolved_within_and_reversed():
     # one SPH-DEM run with blocks: no scatter, not resolved
     one = rectangularity_comparison(shapes({"a": [0.5, 0.5]}), dem)
     assert one["status"] == "not resolved" and one["sph_runs"] == 1
+    # no SPH-DEM block of MIN_DISCS discs (a layer torn into single discs): not resolved
+    none = rectangularity_comparison(shapes({}).reindex(columns=sph.columns), dem)
+    assert none["status"] == "not resolved" and none["sph_runs"] == 0
 
 
 def ends_table(groups: dict) -> pd.DataFrame:

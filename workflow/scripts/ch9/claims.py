@@ -29,7 +29,8 @@ sm = snakemake  # noqa: F821 - injected by Snakemake
 sys.stderr = open(sm.log[0], "w")
 shapes = pd.concat([pd.read_csv(p) for p in sm.input.shapes], ignore_index=True)
 shapes["chapter"] = shapes["run"].str.slice(0, 3)
-sph_shapes = pd.concat([pd.read_csv(p) for p in sm.input.sph_shapes], ignore_index=True)
+sph_shapes = pd.concat([pd.read_csv(p) for p in sm.input.sph_shapes]
+                       or [pd.DataFrame(columns=shapes.columns)], ignore_index=True)
 sph_shapes["chapter"] = "ch6"
 pd.concat([shapes, sph_shapes], ignore_index=True).to_csv(sm.output.shapes, index=False)
 ch7 = pd.read_csv(sm.input.ch7_runs)
