@@ -164,7 +164,7 @@ def run_ours(spec: dict, packing: Path, out: Path, slots) -> None:
     env = dict(os.environ, OMP_WAIT_POLICY="PASSIVE", OMP_NUM_THREADS="1",
                NUMBA_CACHE_DIR=str(ROOT / ".numba_cache"))
     with slots(1), open(out / "run.log", "w") as log:
-        subprocess.run(["nice", "-n", "5", sys.executable, "-m", "scenes.run_scene", "--spec",
+        subprocess.run(["nice", "-n", "10", sys.executable, "-m", "scenes.run_scene", "--spec",
                         str(out / "spec.json"), "--packing", str(packing), "--out", str(out)],
                        check=True, cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT)
 
@@ -212,7 +212,7 @@ def run_esys(args: dict, out: Path, slots) -> None:
         return
     out.mkdir(parents=True, exist_ok=True)
     (out / "args.json").write_text(json.dumps(args, indent=1))
-    cmd = ["nice", "-n", "5", "mpirun", "--allow-run-as-root", "--oversubscribe", "--mca",
+    cmd = ["nice", "-n", "10", "mpirun", "--allow-run-as-root", "--oversubscribe", "--mca",
            "mpi_yield_when_idle", "1", "-np", "2", ESYS, str(HERE / "esys_bonded.py"),
            "--args", str(out / "args.json")]
     with slots(2), open(out / "run.log", "w") as log:

@@ -1,0 +1,344 @@
+"""ESyS-Particle 2.3.5 and our YADE runner side by side on the SAME packings with the
+quasi-viscous matrix (issue 12 item 3(b), (c)):
+
+- ``viscous``: our ``viscous_calibration`` scene (config/calibration.yaml, quick: 40 x 40,
+  ~1,480 discs; 4 rates x 3 seeds) and the same packing, walls and loading in ESyS
+  (benchmarks/esys/esys_ductile.py with no bonds: ``NRotElasticPrms`` k 1 + ``LinearDashpotPrms``
+  alpha 0.1, cutoff 1 on every pair, no second groups, no damping), both time series reduced by
+  analysis/viscous.py (steady differential stress per rate, slope per seed = the thesis's
+  macroscopic viscosity);
+- ``ch7``: two chapter-7 quick scenes, ``ch7_rotation c0.01_d10.s1`` (tears) and
+  ``ch7_structure c0.1_f0.01``, ours through ``scenes.run_scene`` (config unchanged:
+  esys_thesis bonds, numba matrix), ESyS with the thesis's ductile script on our packing and
+  our layer bond pairs (BrittleBeam in the thesis's order), ESyS's outputs turned into our run
+  directory (benchmarks/esys/esys_run.py) and both reduced by analysis/boudinage.py
+  (run_summary: broken layer bonds, first fracture, blocks, structure type).
+
+    python -m benchmarks.esys.ductile_vs_ours                  # both -> results/benchmarks/
+    python -m benchmarks.esys.ductile_vs_ours --tests ch7 --esys-double thesis --tag thesis_double
+
+What is ESyS's and what is the same: see docs/esys_vs_ours.md (sections (b), (c)). ESyS's disc
+density is set with ``setParticleDensity`` after 2D mode (m = rho pi r^2, I = 0.5 m r^2, as
+ours; ch. 7 quick runs at density 16), its walls' k = E x mean radius (ours: kn = E r per disc),
+its confining walls are ESyS's force-balanced ``applyForceToWall`` (ours: walls of mass
+``loading.wall_mass``). ``--esys-double``: ``layer_layer`` (default: the second elastic and
+dashpot groups on layer-layer pairs only, as ours) or ``thesis`` (tag mask (0,0,1,1): every
+pair with a layer disc, as the thesis's script).
+
+Writes ``results/benchmarks/esys_vs_ours_ductile.csv`` (the columns of esys_vs_ours.csv:
+test, quantity, unit, ours, esys, thesis, target, pass, ours_std, esys_std, n_ours, n_esys,
+ours_over_esys), ``..._runs.csv`` (one row per run and code) and
+``..._broken_vs_strain.csv``; runs are kept under ``results/benchmarks/esys_vs_ours_ductile/``
+and not redone when finished. One simulation at a time (``--slots 1``) by default.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+from analysis import boudinage, viscous  # noqa: E402
+from analysis.run_io import load_events, load_snapshots, load_timeseries  # noqa: E402
+from analysis.strain import wall_extension  # noqa: E402
+from benchmarks.esys import esys_run, geo  # noqa: E402
+from benchmarks.esys.vs_ours import Slots, deep_set, make_packing, run_ours  # noqa: E402
+
+HERE = Path(__file__).resolve().parent
+ESYS = "/usr/bin/esysparticle"
+RATES = ("1.0e-4", "2.0e-4", "4.0e-4", "8.0e-4")
+CH7 = (("ch7_rotation", "c0.01_d10.s1", "ch7_c0.01_f0.01"),
+       ("ch7_structure", "c0.1_f0.01", "ch7_c0.1_f0.01"))
+RECORD_EVERY = 100
+
+
+def resolved(scene: str, variant: str, preset: str, extra: dict) -> dict:
+    from workflow import specs
+
+    sp = json.loads(json.dumps(specs.resolve(specs.load_config(), scene, variant, preset)))
+    for k, v in extra.items():
+        deep_set(sp, k, v)
+    return sp
+
+
+def esys_args(spec: dict, pk: dict, geo_path: Path, out: Path, ch7: bool, double: str) -> dict:
+    from yade_scripts.timestep import scene_dt
+
+    m, ld, r = spec["material"], spec["loading"], spec["run"]
+    every = int(r["record_every"])
+    snap = int(r.get("snapshot_every") or 0)
+    return {
+        "geo": str(geo_path), "out": str(out / "esys"), "workers": 1,
+        "width": spec["packing"]["width"], "height": spec["packing"]["height"],
+        "dt": scene_dt(spec), "warmup": 0, "steps": int(r["steps"]),
+        "strain_rate": ld["strain_rate"], "t0": ld["t0"], "t1": ld["t1"],
+        "confining_stress": ld["confining_stress"],
+        "cohesion": m["cohesion"] if ch7 else None, "rmax": float(pk["radius"].max()),
+        "stiffness": m["stiffness"], "viscosity": m["viscosity"], "cutoff": m.get("cutoff", 1.0),
+        "double": double if ch7 and m.get("layer_double", True) else "none",
+        "rot_damping": m.get("rot_damping", 0.0), "density": m["density"],
+        # ours: YADE Box walls, kn = E r per disc (docs/esys_vs_ours.md); ESyS one k
+        "wall_k": float(m["young"] * np.mean(pk["radius"])),
+        "record_every": every,
+        # snapshots on record steps (the bond saves): ours' interval rounded to them
+        "snapshot_every": every * max(1, round(snap / every)) if snap else 0,
+    }
+
+
+def run_esys(args: dict, out: Path, slots) -> None:
+    if (out / "meta.json").exists():
+        return
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "args.json").write_text(json.dumps(args, indent=1))
+    cmd = ["nice", "-n", "10", "mpirun", "--allow-run-as-root", "--oversubscribe", "--mca",
+           "mpi_yield_when_idle", "1", "-np", str(int(args["workers"]) + 1), ESYS,
+           str(HERE / "esys_ductile.py"), "--args", str(out / "args.json")]
+    with slots(2), open(out / "run.log", "w") as log:
+        load0 = os.getloadavg()[0]
+        t0 = time.time()
+        p = subprocess.run(cmd, cwd=out, stdout=subprocess.PIPE, stderr=log, text=True)
+        wall = time.time() - t0
+    (out / "run.stdout").write_text(p.stdout)
+    res = [ln for ln in p.stdout.splitlines() if ln.startswith("RESULT ")]
+    if p.returncode or not res:
+        raise RuntimeError(f"ESyS run {out} failed (rc {p.returncode}); see {out}/run.log")
+    meta = json.loads(res[-1][7:])
+    info = esys_run.to_run_dir(out / "esys", out, int(args["record_every"]))
+    meta.update({"wall_s_total": wall, "n_particles": meta["particles"], "load_start": load0,
+                 "load_end": os.getloadavg()[0], **info})
+    (out / "meta.json").write_text(json.dumps(meta, indent=1))
+
+
+def viscous_jobs(a, extra) -> list:
+    jobs = []
+    for seed in a.seeds:
+        for rate in a.rates:
+            sp = resolved("viscous_calibration", f"r{rate}.s{seed}", a.preset, extra)
+            pk_path = a.work / "packings" / f"viscous_w{sp['packing']['width']:g}_s{seed}.npz"
+            pk_path.parent.mkdir(parents=True, exist_ok=True)
+            pk = make_packing(sp, pk_path)
+            gp = a.work / "geo" / f"viscous_s{seed}.geo"
+            gp.parent.mkdir(parents=True, exist_ok=True)
+            if not gp.exists():
+                geo.write_geo(gp, pk["pos"][:, :2], pk["radius"], np.zeros((0, 2), int),
+                              box=(0.0, 0.0, sp["packing"]["width"], sp["packing"]["height"]))
+            name = f"viscous_r{rate}_s{seed}"
+            jobs.append(("viscous", name, sp, pk_path, pk, gp))
+    return jobs
+
+
+def ch7_jobs(a, extra) -> list:
+    from scenes import ch7
+
+    jobs = []
+    for scene, variant, test in CH7:
+        sp = resolved(scene, variant, a.preset, extra)
+        sp["run"]["record_every"] = sp["run"]["events_every"] = RECORD_EVERY
+        pk_path = a.work / "packings" / f"{scene}_{variant}.npz"
+        pk_path.parent.mkdir(parents=True, exist_ok=True)
+        pk = make_packing(sp, pk_path)
+        pos, rad = pk["pos"][:, :2], pk["radius"]
+        layer = ch7.layer_mask(sp, pos)
+        gp = a.work / "geo" / f"{scene}_{variant}.geo"
+        gp.parent.mkdir(parents=True, exist_ok=True)
+        if not gp.exists():
+            pairs = geo.bond_pairs(pos, rad, sp["material"]["bond_detection_factor"])
+            pairs = pairs[layer[pairs[:, 0]] & layer[pairs[:, 1]]]
+            geo.write_geo(gp, pos, rad, pairs, tags=layer.astype(int),
+                          box=(0.0, 0.0, sp["packing"]["width"], sp["packing"]["height"]))
+        jobs.append(("ch7", test, sp, pk_path, pk, gp))
+    return jobs
+
+
+def us_per_ps(meta: dict, n: int, steps: int) -> float:
+    return 1e6 * float(meta["wall_s"]) / (n * steps)
+
+
+def viscous_rows(runs: pd.DataFrame) -> list[dict]:
+    """Per code and seed the slope (macroscopic viscosity) and intercept of
+    analysis.viscous.fit_viscosity; rows: mean +/- std over seeds, paired by seed."""
+    out = []
+    fits = {}
+    for (code, seed), g in runs.groupby(["code", "seed"]):
+        if g["strain_rate"].nunique() >= 2:
+            fits[(code, seed)] = viscous.fit_viscosity(g["strain_rate"], g["sigma_diff"])
+    seeds = sorted({s for c, s in fits if (("ours", s) in fits and ("esys", s) in fits)})
+    for q, key, unit, thesis, tgt in (
+            ("macro_viscosity", "slope", "stress x time", viscous.THESIS_MACRO_VISCOSITY[0],
+             "rel10"),
+            ("rate_independent_stress", "intercept", "stress", float("nan"), "")):
+        out.append(row("viscous (fit per seed)", q, unit,
+                       [fits[("ours", s)][key] for s in seeds],
+                       [fits[("esys", s)][key] for s in seeds], thesis, tgt))
+    for rate, g in runs.groupby("imposed_rate"):
+        vo = g[g["code"] == "ours"].sort_values("seed")
+        ve = g[g["code"] == "esys"].sort_values("seed")
+        out.append(row(f"viscous_r{rate:g}", "sigma_diff", "stress", vo["sigma_diff"],
+                       ve["sigma_diff"]))
+        out.append(row(f"viscous_r{rate:g}", "us_per_particle_step", "us",
+                       vo["us_per_particle_step"], ve["us_per_particle_step"]))
+    return out
+
+
+def row(test, q, unit, vo, ve, thesis=float("nan"), ok=""):
+    """One table row (the columns of benchmarks/esys/vs_ours.py's table)."""
+    vo = np.asarray([x for x in np.asarray(vo, float) if np.isfinite(x)])
+    ve = np.asarray([x for x in np.asarray(ve, float) if np.isfinite(x)])
+    mo = float(vo.mean()) if len(vo) else float("nan")
+    me = float(ve.mean()) if len(ve) else float("nan")
+    target, passed = "", ""
+    if ok == "rel10" and len(vo) and len(ve):
+        target, passed = "within 10 % of ESyS", "yes" if abs(mo - me) <= 0.1 * abs(me) else "no"
+    return {"test": test, "quantity": q, "unit": unit, "ours": mo, "esys": me, "thesis": thesis,
+            "target": target, "pass": passed,
+            "ours_std": float(vo.std(ddof=1)) if len(vo) > 1 else float("nan"),
+            "esys_std": float(ve.std(ddof=1)) if len(ve) > 1 else float("nan"),
+            "n_ours": len(vo), "n_esys": len(ve),
+            "ours_over_esys": mo / me if me else float("nan")}
+
+
+def ch7_rows(test: str, s_o: dict, s_e: dict, curve: pd.DataFrame) -> list[dict]:
+    out = [row(test, "first_fracture_strain", "-", [s_o["first_fracture_strain"]],
+               [s_e["first_fracture_strain"]]),
+           row(test, "n_broken_final", "bonds", [s_o["n_broken"]], [s_e["n_broken"]]),
+           row(test, "n_blocks", "-", [s_o["n_blocks"]], [s_e["n_blocks"]]),
+           row(test, "block_length_mean", "length", [s_o["block_length_mean"]],
+               [s_e["block_length_mean"]]),
+           row(test, "block_length_max", "length", [s_o["block_length_max"]],
+               [s_e["block_length_max"]]),
+           row(test, "n_traces_crossing", "-", [s_o["n_traces_crossing"]],
+               [s_e["n_traces_crossing"]]),
+           row(test, "mean_angle_to_layer_normals", "deg", [s_o["mean_angle_to_layer_normals"]],
+               [s_e["mean_angle_to_layer_normals"]]),
+           row(test, "mean_abs_rotation", "deg", [s_o["mean_abs_rotation"]],
+               [s_e["mean_abs_rotation"]])]
+    st = row(test, "structure_type", "-", [], [])
+    st.update({"ours": s_o["structure"], "esys": s_e["structure"], "target": "same type",
+               "pass": "yes" if s_o["structure"] == s_e["structure"] else "no",
+               "ours_over_esys": float("nan")})
+    out.append(st)
+    for _, c in curve.iterrows():
+        r = row(test, f"n_broken_at_strain_{c['strain']:.2f}", "bonds", [c["a"]], [c["b"]])
+        r.update({"target": "within 20 % of ESyS", "pass": "yes" if c["pass"] else "no"})
+        out.append(r)
+    out.append(row(test, "us_per_particle_step", "us", [s_o["us_per_particle_step"]],
+                   [s_e["us_per_particle_step"]]))
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--tests", nargs="+", default=["viscous", "ch7"], choices=["viscous", "ch7"])
+    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3], help="viscous seeds")
+    ap.add_argument("--rates", nargs="+", default=list(RATES), help="viscous rates")
+    ap.add_argument("--preset", default="quick")
+    ap.add_argument("--work", type=Path, default=ROOT / "results/benchmarks/esys_vs_ours_ductile")
+    ap.add_argument("--out", type=Path,
+                    default=ROOT / "results/benchmarks/esys_vs_ours_ductile.csv")
+    ap.add_argument("--slots", type=int, default=1, help="busy processes at a time")
+    ap.add_argument("--only", choices=["ours", "esys"], default=None)
+    ap.add_argument("--table-only", action="store_true")
+    ap.add_argument("--tag", default="", help="experiment name: runs go to <work>/<tag>/")
+    ap.add_argument("--esys-double", default="layer_layer", choices=["layer_layer", "thesis"])
+    ap.add_argument("--set", action="append", default=[],
+                    help="our spec override key=json (ESyS reads it where it applies)")
+    a = ap.parse_args(argv)
+    extra = {kv.split("=", 1)[0]: json.loads(kv.split("=", 1)[1]) for kv in a.set}
+    a.work = a.work / a.tag if a.tag else a.work
+    slots = Slots(a.slots)
+    jobs = (viscous_jobs(a, extra) if "viscous" in a.tests else []) + (
+        ch7_jobs(a, extra) if "ch7" in a.tests else [])
+    errors = []
+    for kind, name, sp, pk_path, pk, gp in jobs:
+        o_ours, o_esys = a.work / "ours" / name, a.work / "esys" / name
+        if a.table_only:
+            continue
+        try:
+            if a.only in (None, "ours"):
+                print(f"[ours] {name} (load {os.getloadavg()[0]:.1f})", flush=True)
+                run_ours(sp, pk_path, o_ours, slots)
+            if a.only in (None, "esys"):
+                print(f"[esys] {name} (load {os.getloadavg()[0]:.1f})", flush=True)
+                run_esys(esys_args(sp, pk, gp, o_esys, kind == "ch7", a.esys_double), o_esys,
+                         slots)
+        except Exception as e:  # report all, table of what finished
+            errors.append(str(e))
+            print("FAILED:", e, flush=True)
+    runs, summaries, curves, rows = [], {}, [], []
+    for kind, name, sp, _pk_path, pk, _gp in jobs:
+        n = len(pk["radius"])
+        for code in ("ours", "esys"):
+            out = a.work / code / name
+            if not (out / "meta.json").exists():
+                continue
+            meta = json.loads((out / "meta.json").read_text())
+            ts = load_timeseries(out)
+            steps = int(sp["run"]["steps"])
+            base = {"code": code, "test": name, "kind": kind, "n": n, "steps": steps,
+                    "us_per_particle_step": us_per_ps(meta, n, steps),
+                    "load_start": meta.get("load_start"), "wall_s": meta["wall_s"]}
+            if kind == "viscous":
+                r = viscous.run_summary(sp, {**meta, "n_particles": n}, ts)
+                runs.append({**r, **base})
+            else:
+                s, _tr, _bl, _rot = boudinage.run_summary(sp, ts, load_events(out),
+                                                          load_snapshots(out))
+                s.update(base)
+                summaries[(name, code)] = (s, ts)
+                runs.append(s)
+    runs = pd.DataFrame(runs)
+    if not len(runs):
+        print("no finished runs")
+        return 1
+    v = runs[runs["kind"] == "viscous"]
+    if len(v):
+        rows += viscous_rows(v)
+    for _scene, _variant, test in CH7:
+        if (test, "ours") in summaries and (test, "esys") in summaries:
+            (s_o, ts_o), (s_e, ts_e) = summaries[(test, "ours")], summaries[(test, "esys")]
+            ff = np.nanmin([s_o["first_fracture_strain"], s_e["first_fracture_strain"]])
+            ev_o = layer_count(a.work / "ours" / test, ts_o)
+            ev_e = layer_count(a.work / "esys" / test, ts_e)
+            c = esys_run.broken_vs_strain(wall_extension(ts_o), ev_o, wall_extension(ts_e),
+                                          ev_e, ff)
+            c.insert(0, "test", test)
+            curves.append(c)
+            rows += ch7_rows(test, s_o, s_e, c)
+    a.out.parent.mkdir(parents=True, exist_ok=True)
+    out_csv = a.out if not a.tag else a.out.with_name(a.out.stem + f"_{a.tag}.csv")
+    runs.to_csv(out_csv.with_name(out_csv.stem + "_runs.csv"), index=False)
+    if curves:
+        pd.concat(curves).rename(columns={"a": "ours", "b": "esys"}).to_csv(
+            out_csv.with_name(out_csv.stem + "_broken_vs_strain.csv"), index=False)
+    tab = pd.DataFrame(rows)
+    tab.to_csv(out_csv, index=False)
+    with pd.option_context("display.width", 200, "display.max_columns", 20,
+                           "display.max_rows", 200):
+        print(tab.to_string(index=False, float_format=lambda x: f"{x:.4g}"))
+    if errors:
+        print(f"{len(errors)} job(s) failed", flush=True)
+    return 0
+
+
+def layer_count(run_dir: Path, ts: pd.DataFrame) -> np.ndarray:
+    """Broken layer-layer bonds at each time-series record (as analysis/boudinage.py)."""
+    from analysis.fractures import broken_count_at, layer_events
+
+    snaps = load_snapshots(run_dir)
+    ev = layer_events(load_events(run_dir), snaps[-1]["ids"], snaps[-1]["tag"],
+                      boudinage.LAYER_TAG)
+    return broken_count_at(ts["step"], ev["step"]) if len(ev) else np.zeros(len(ts))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
