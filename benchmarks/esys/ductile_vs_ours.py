@@ -71,7 +71,8 @@ def resolved(scene: str, variant: str, preset: str, extra: dict) -> dict:
     return sp
 
 
-def esys_args(spec: dict, pk: dict, geo_path: Path, out: Path, ch7: bool, double: str) -> dict:
+def esys_args(spec: dict, pk: dict, geo_path: Path, out: Path, ch7: bool, double: str,
+              wall_mass: bool = False) -> dict:
     from yade_scripts.timestep import scene_dt
 
     m, ld, r = spec["material"], spec["loading"], spec["run"]
@@ -90,6 +91,7 @@ def esys_args(spec: dict, pk: dict, geo_path: Path, out: Path, ch7: bool, double
         # ours: YADE Box walls, kn = E r per disc (docs/esys_vs_ours.md); ESyS one k
         "wall_k": float(m["young"] * np.mean(pk["radius"])),
         "record_every": every,
+        "wall_mass": ld.get("wall_mass", 10.0) if wall_mass else None,
         # snapshots on record steps (the bond saves): ours' interval rounded to them
         "snapshot_every": every * max(1, round(snap / every)) if snap else 0,
     }
@@ -144,12 +146,12 @@ def ch7_jobs(a, extra) -> list:
     for scene, variant, test in CH7:
         sp = resolved(scene, variant, a.preset, extra)
         sp["run"]["record_every"] = sp["run"]["events_every"] = RECORD_EVERY
-        pk_path = a.work / "packings" / f"{scene}_{variant}.npz"
+        pk_path = a.work / "packings" / f"{scene}_{variant}_seed{sp['seed']}.npz"
         pk_path.parent.mkdir(parents=True, exist_ok=True)
         pk = make_packing(sp, pk_path)
         pos, rad = pk["pos"][:, :2], pk["radius"]
         layer = ch7.layer_mask(sp, pos)
-        gp = a.work / "geo" / f"{scene}_{variant}.geo"
+        gp = a.work / "geo" / f"{scene}_{variant}_seed{sp['seed']}.geo"
         gp.parent.mkdir(parents=True, exist_ok=True)
         if not gp.exists():
             pairs = geo.bond_pairs(pos, rad, sp["material"]["bond_detection_factor"])
@@ -225,7 +227,7 @@ def ch7_rows(test: str, s_o: dict, s_e: dict, curve: pd.DataFrame) -> list[dict]
     st = row(test, "structure_type", "-", [], [])
     st.update({"ours": s_o["structure"], "esys": s_e["structure"], "target": "same type",
                "pass": "yes" if s_o["structure"] == s_e["structure"] else "no",
-               "ours_over_esys": float("nan")})
+               "n_ours": 1, "n_esys": 1, "ours_over_esys": float("nan")})
     out.append(st)
     for _, c in curve.iterrows():
         r = row(test, f"n_broken_at_strain_{c['strain']:.2f}", "bonds", [c["a"]], [c["b"]])
@@ -234,6 +236,42 @@ def ch7_rows(test: str, s_o: dict, s_e: dict, curve: pd.DataFrame) -> list[dict]
     out.append(row(test, "us_per_particle_step", "us", [s_o["us_per_particle_step"]],
                    [s_e["us_per_particle_step"]]))
     return out
+
+
+def figure(path: Path, counts: dict, runs: pd.DataFrame) -> None:
+    """Broken layer bonds vs extension of both codes per ch. 7 scene, and the viscous
+    differential stress vs strain rate per seed."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axs = plt.subplots(1, 2, figsize=(10, 4))
+    for i, (test, curves) in enumerate(sorted(counts.items())):
+        for code, ls in (("ours", "-"), ("esys", "--")):
+            if code in curves:
+                e, c = curves[code]
+                axs[0].plot(e, c, ls, color=f"C{i}", lw=1,
+                            label=f"{test} ({'ours' if code == 'ours' else 'ESyS'})")
+    axs[0].set_xlabel("extension (side walls)")
+    axs[0].set_ylabel("broken layer bonds")
+    axs[0].legend(fontsize=7)
+    v = runs[runs["kind"] == "viscous"] if len(runs) else runs
+    for (code, seed), g in (v.groupby(["code", "seed"]) if len(v) else []):
+        g = g.sort_values("strain_rate")
+        axs[1].plot(g["strain_rate"], g["sigma_diff"], "o-" if code == "ours" else "s--",
+                    color=f"C{int(seed) - 1}", ms=4, lw=0.8,
+                    label=f"{'ours' if code == 'ours' else 'ESyS'} seed {seed}")
+    axs[1].set_xlabel("strain rate d ln W / dt")
+    axs[1].set_ylabel("steady differential stress")
+    axs[1].set_xlim(left=0)
+    if len(v):
+        axs[1].legend(fontsize=6)
+    fig.suptitle("ours (YADE) vs ESyS-Particle 2.3.5, same packings: ch. 7 quick scenes and the "
+                 "quasi-viscous matrix", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
 
 
 def main(argv=None) -> int:
@@ -250,6 +288,9 @@ def main(argv=None) -> int:
     ap.add_argument("--table-only", action="store_true")
     ap.add_argument("--tag", default="", help="experiment name: runs go to <work>/<tag>/")
     ap.add_argument("--esys-double", default="layer_layer", choices=["layer_layer", "thesis"])
+    ap.add_argument("--esys-wall-mass", action="store_true",
+                    help="ESyS's top/bottom walls integrated with our loading.wall_mass "
+                    "instead of ESyS's applyForceToWall")
     ap.add_argument("--set", action="append", default=[],
                     help="our spec override key=json (ESyS reads it where it applies)")
     a = ap.parse_args(argv)
@@ -266,11 +307,15 @@ def main(argv=None) -> int:
         try:
             if a.only in (None, "ours"):
                 print(f"[ours] {name} (load {os.getloadavg()[0]:.1f})", flush=True)
-                run_ours(sp, pk_path, o_ours, slots)
+                if not (o_ours / "meta.json").exists():
+                    load0 = os.getloadavg()[0]
+                    run_ours(sp, pk_path, o_ours, slots)
+                    (o_ours / "load.json").write_text(json.dumps(
+                        {"load_start": load0, "load_end": os.getloadavg()[0]}))
             if a.only in (None, "esys"):
                 print(f"[esys] {name} (load {os.getloadavg()[0]:.1f})", flush=True)
-                run_esys(esys_args(sp, pk, gp, o_esys, kind == "ch7", a.esys_double), o_esys,
-                         slots)
+                run_esys(esys_args(sp, pk, gp, o_esys, kind == "ch7", a.esys_double,
+                                   a.esys_wall_mass), o_esys, slots)
         except Exception as e:  # report all, table of what finished
             errors.append(str(e))
             print("FAILED:", e, flush=True)
@@ -282,6 +327,8 @@ def main(argv=None) -> int:
             if not (out / "meta.json").exists():
                 continue
             meta = json.loads((out / "meta.json").read_text())
+            if (out / "load.json").exists():
+                meta.update(json.loads((out / "load.json").read_text()))
             ts = load_timeseries(out)
             steps = int(sp["run"]["steps"])
             base = {"code": code, "test": name, "kind": kind, "n": n, "steps": steps,
@@ -303,14 +350,17 @@ def main(argv=None) -> int:
     v = runs[runs["kind"] == "viscous"]
     if len(v):
         rows += viscous_rows(v)
+    counts = {}
     for _scene, _variant, test in CH7:
+        for code in ("ours", "esys"):
+            if (test, code) in summaries:
+                ts = summaries[(test, code)][1]
+                counts.setdefault(test, {})[code] = (wall_extension(ts),
+                                                     layer_count(a.work / code / test, ts))
         if (test, "ours") in summaries and (test, "esys") in summaries:
-            (s_o, ts_o), (s_e, ts_e) = summaries[(test, "ours")], summaries[(test, "esys")]
+            s_o, s_e = summaries[(test, "ours")][0], summaries[(test, "esys")][0]
             ff = np.nanmin([s_o["first_fracture_strain"], s_e["first_fracture_strain"]])
-            ev_o = layer_count(a.work / "ours" / test, ts_o)
-            ev_e = layer_count(a.work / "esys" / test, ts_e)
-            c = esys_run.broken_vs_strain(wall_extension(ts_o), ev_o, wall_extension(ts_e),
-                                          ev_e, ff)
+            c = esys_run.broken_vs_strain(*counts[test]["ours"], *counts[test]["esys"], ff)
             c.insert(0, "test", test)
             curves.append(c)
             rows += ch7_rows(test, s_o, s_e, c)
@@ -322,6 +372,7 @@ def main(argv=None) -> int:
             out_csv.with_name(out_csv.stem + "_broken_vs_strain.csv"), index=False)
     tab = pd.DataFrame(rows)
     tab.to_csv(out_csv, index=False)
+    figure(out_csv.with_suffix(".png"), counts, runs)
     with pd.option_context("display.width", 200, "display.max_columns", 20,
                            "display.max_rows", 200):
         print(tab.to_string(index=False, float_format=lambda x: f"{x:.4g}"))

@@ -19,7 +19,9 @@ dashpot groups with tag mask (0, 0, 1, 1), i.e. every pair whose larger tag is o
 included, as the thesis's script; "layer_layer": mask (1, 1, 1, 1), both discs layer, as ours;
 "none"), rot_damping (RotDampingPrms, 0.01), wall_k (NRotElasticWall k, 1), density (None: the
 file's pi r^2; else ``setParticleDensity`` after 2D mode: m = rho pi r^2, I = 0.5 m r^2, ours),
-out (a directory: record the run; none: timing only), record_every, snapshot_every.
+out (a directory: record the run; none: timing only), record_every, snapshot_every, wall_mass
+(None: ESyS's ``applyForceToWall``; a mass: the top and bottom walls integrated here as ours,
+symplectic Euler on contact force + confining force, no damping, moved by ``moveWallBy``).
 
 Interactions as the thesis's ductile setup: ``NRotElasticPrms`` (k, scaling on) and
 ``LinearDashpotPrms`` (alpha, cutoff) on every pair (tag mask 0), a second pair of each as
@@ -150,6 +152,8 @@ def main(a):
     # walls moved every `wall_every` steps by that many steps' displacement (1: the thesis's
     # runner; each call is a master-worker round trip, ~ms on a loaded machine)
     wall_every = max(1, int(a.get("wall_every", 1)))
+    m_wall = a.get("wall_mass")  # None: ESyS's applyForceToWall
+    wall_v = {"bottom": 0.0, "top": 0.0}
     t_start = time.time()
     try:
         for step in range(total):
@@ -167,7 +171,13 @@ def main(a):
                     pos["right"] += dx
                     width += 2.0 * dx
                 f = a["confining_stress"] * width * (ramp(step, 0, t0) if t0 > 0 else 1.0)
-                if f > 0:  # ESyS's iteration does not converge for a zero force
+                if m_wall is not None:  # walls of mass m_wall, as ours (no damping)
+                    for name, sign in (("bottom", 1.0), ("top", -1.0)):
+                        fc = -sim.getWallForce(name)[1] if step > 0 else 0.0
+                        wall_v[name] += (fc + sign * f) / m_wall * dt * wall_every
+                        if wall_v[name]:
+                            sim.moveWallBy(name, Vec3(0.0, wall_v[name] * dt * wall_every, 0.0))
+                elif f > 0:  # ESyS's iteration does not converge for a zero force
                     sim.applyForceToWall("w_bottom", Vec3(0.0, f, 0.0))
                     sim.applyForceToWall("w_top", Vec3(0.0, -f, 0.0))
             sim.runTimeStep()

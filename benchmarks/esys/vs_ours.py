@@ -18,7 +18,8 @@ Both runs' time series go through the same reduction (analysis.bonded.run_row: p
 Young's modulus; analysis.mohr.mohr_coulomb_fit per seed: friction angle, cohesion).
 
 Writes ``results/benchmarks/esys_vs_ours.csv`` (test, quantity, unit, ours, esys, thesis, target,
-pass, plus ours_std, esys_std, n_ours, n_esys) and ``esys_vs_ours_runs.csv`` (one row per run).
+pass, plus ours_std, esys_std, n_ours, n_esys; ``--extra-tables``: the rows of items 3(b), (c),
+benchmarks/esys/ductile_vs_ours.py, appended) and ``esys_vs_ours_runs.csv`` (one row per run).
 Runs are kept under ``results/benchmarks/esys_vs_ours/`` and not redone when finished.
 Jobs: at most ``--slots`` (2) busy processes; an ESyS job (master + 1 worker) takes both.
 """
@@ -343,6 +344,8 @@ def markdown(tab: pd.DataFrame) -> str:
     """The table as markdown: mean +/- std (n) per code."""
 
     def f(m, sd, n):
+        if isinstance(m, str):  # a category (e.g. the structure type of ductile_vs_ours.py)
+            return m
         if not n:
             return "-"
         if not np.isfinite(sd):
@@ -410,6 +413,9 @@ def main(argv=None) -> int:
     ap.add_argument("--geo-packings", type=Path, nargs="+", default=None,
                     help="LSMGeometry files (e.g. benchmarks/esys/gengeo_packing.py) used as the "
                     "packings instead of packing.make_packing; seeds are their ranks 1..n")
+    ap.add_argument("--extra-tables", type=Path, nargs="*", default=[],
+                    help="tables of the same columns appended to this one (e.g. "
+                    "benchmarks/esys/ductile_vs_ours.py's esys_vs_ours_ductile.csv)")
     a = ap.parse_args(argv)
     if a.geo_packings:
         a.seeds = list(range(1, len(a.geo_packings) + 1))
@@ -511,6 +517,7 @@ def main(argv=None) -> int:
     out_csv.parent.mkdir(parents=True, exist_ok=True)
     runs.to_csv(out_csv.with_name(out_csv.stem + "_runs.csv"), index=False)
     tab = table(runs, float(todo[0][3]["material"]["cohesion"]))
+    tab = pd.concat([tab] + [pd.read_csv(p) for p in a.extra_tables], ignore_index=True)
     tab.to_csv(out_csv, index=False)
     figure(out_csv.with_suffix(".png"), min(a.seeds))
     out_csv.with_suffix(".md").write_text(markdown(tab))
