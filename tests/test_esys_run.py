@@ -93,3 +93,13 @@ def test_broken_vs_strain_grid_and_tolerance():
     # zero reference: equal counts pass, others fail
     z = esys_run.broken_vs_strain(e, np.zeros_like(e), e, np.zeros_like(e), 0.0)
     assert z["pass"].all() and z["strain"].iloc[0] == pytest.approx(0.01)
+
+
+def test_pooled_broken_vs_strain_sums_paired_runs():
+    e = np.linspace(0.0, 0.03, 31)
+    one = (e, np.floor(100 * e))  # 1, 2, 3 at 1, 2, 3 %
+    two = (e[:21], 2 * np.floor(100 * e[:21]))  # shorter run: the grid stops at 2 %
+    c = esys_run.pooled_broken_vs_strain([one, two], [one, one], first_fracture=0.005)
+    assert c["strain"].tolist() == pytest.approx([0.01, 0.02])
+    assert c["a"].tolist() == [3, 6] and c["b"].tolist() == [2, 4]
+    assert c["rel_dev"].tolist() == pytest.approx([0.5, 0.5]) and not c["pass"].any()

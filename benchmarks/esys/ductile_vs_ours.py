@@ -72,14 +72,14 @@ def resolved(scene: str, variant: str, preset: str, extra: dict) -> dict:
 
 
 def esys_args(spec: dict, pk: dict, geo_path: Path, out: Path, ch7: bool, double: str,
-              wall_mass: bool = False) -> dict:
+              wall_mass: bool = False, workers: int = 1) -> dict:
     from yade_scripts.timestep import scene_dt
 
     m, ld, r = spec["material"], spec["loading"], spec["run"]
     every = int(r["record_every"])
     snap = int(r.get("snapshot_every") or 0)
     return {
-        "geo": str(geo_path), "out": str(out / "esys"), "workers": 1,
+        "geo": str(geo_path), "out": str(out / "esys"), "workers": workers,
         "width": spec["packing"]["width"], "height": spec["packing"]["height"],
         "dt": scene_dt(spec), "warmup": 0, "steps": int(r["steps"]),
         "strain_rate": ld["strain_rate"], "t0": ld["t0"], "t1": ld["t1"],
@@ -143,8 +143,8 @@ def ch7_jobs(a, extra) -> list:
     from scenes import ch7
 
     jobs = []
-    for scene, variant, test in CH7:
-        sp = resolved(scene, variant, a.preset, extra)
+    for (scene, variant, test), seed in ((c, s) for c in CH7 for s in a.ch7_seeds):
+        sp = resolved(scene, variant, a.preset, {**extra, "seed": seed})
         sp["run"]["record_every"] = sp["run"]["events_every"] = RECORD_EVERY
         pk_path = a.work / "packings" / f"{scene}_{variant}_seed{sp['seed']}.npz"
         pk_path.parent.mkdir(parents=True, exist_ok=True)
@@ -158,8 +158,13 @@ def ch7_jobs(a, extra) -> list:
             pairs = pairs[layer[pairs[:, 0]] & layer[pairs[:, 1]]]
             geo.write_geo(gp, pos, rad, pairs, tags=layer.astype(int),
                           box=(0.0, 0.0, sp["packing"]["width"], sp["packing"]["height"]))
-        jobs.append(("ch7", test, sp, pk_path, pk, gp))
+        jobs.append(("ch7", ch7_name(test, seed), sp, pk_path, pk, gp))
     return jobs
+
+
+def ch7_name(test: str, seed: int) -> str:
+    """Run name of a chapter-7 test at a seed (seed 1: the test's name)."""
+    return test if seed == 1 else f"{test}_s{seed}"
 
 
 def us_per_ps(meta: dict, n: int, steps: int) -> float:
@@ -209,32 +214,30 @@ def row(test, q, unit, vo, ve, thesis=float("nan"), ok=""):
             "ours_over_esys": mo / me if me else float("nan")}
 
 
-def ch7_rows(test: str, s_o: dict, s_e: dict, curve: pd.DataFrame) -> list[dict]:
-    out = [row(test, "first_fracture_strain", "-", [s_o["first_fracture_strain"]],
-               [s_e["first_fracture_strain"]]),
-           row(test, "n_broken_final", "bonds", [s_o["n_broken"]], [s_e["n_broken"]]),
-           row(test, "n_blocks", "-", [s_o["n_blocks"]], [s_e["n_blocks"]]),
-           row(test, "block_length_mean", "length", [s_o["block_length_mean"]],
-               [s_e["block_length_mean"]]),
-           row(test, "block_length_max", "length", [s_o["block_length_max"]],
-               [s_e["block_length_max"]]),
-           row(test, "n_traces_crossing", "-", [s_o["n_traces_crossing"]],
-               [s_e["n_traces_crossing"]]),
-           row(test, "mean_angle_to_layer_normals", "deg", [s_o["mean_angle_to_layer_normals"]],
-               [s_e["mean_angle_to_layer_normals"]]),
-           row(test, "mean_abs_rotation", "deg", [s_o["mean_abs_rotation"]],
-               [s_e["mean_abs_rotation"]])]
+def ch7_rows(test: str, pairs: list, curve: pd.DataFrame) -> list[dict]:
+    """Rows of one chapter-7 test: per quantity mean +/- std over the seeds in ``pairs``
+    (list of (ours summary, ESyS summary)); structure types per seed; broken layer bonds at
+    every 1 % of strain summed over the seeds (``curve``, esys_run.pooled_broken_vs_strain)."""
+    so, se = [p[0] for p in pairs], [p[1] for p in pairs]
+    out = [row(test, q, unit, [x[q] for x in so], [x[q] for x in se])
+           for q, unit in (("first_fracture_strain", "-"), ("n_broken", "bonds"),
+                           ("n_blocks", "-"), ("block_length_mean", "length"),
+                           ("block_length_max", "length"), ("n_traces_crossing", "-"),
+                           ("mean_angle_to_layer_normals", "deg"), ("mean_abs_rotation", "deg"))]
     st = row(test, "structure_type", "-", [], [])
-    st.update({"ours": s_o["structure"], "esys": s_e["structure"], "target": "same type",
-               "pass": "yes" if s_o["structure"] == s_e["structure"] else "no",
-               "n_ours": 1, "n_esys": 1, "ours_over_esys": float("nan")})
+    same = sum(o["structure"] == e["structure"] for o, e in pairs)
+    st.update({"ours": ", ".join(o["structure"] for o in so),
+               "esys": ", ".join(e["structure"] for e in se), "target": "same type",
+               "pass": "yes" if same == len(pairs) else f"no ({same} of {len(pairs)} seeds)",
+               "n_ours": len(pairs), "n_esys": len(pairs), "ours_over_esys": float("nan")})
     out.append(st)
     for _, c in curve.iterrows():
-        r = row(test, f"n_broken_at_strain_{c['strain']:.2f}", "bonds", [c["a"]], [c["b"]])
+        r = row(test, f"n_broken_at_strain_{c['strain']:.2f} (sum of {len(pairs)} seeds)",
+                "bonds", [c["a"]], [c["b"]])
         r.update({"target": "within 20 % of ESyS", "pass": "yes" if c["pass"] else "no"})
         out.append(r)
-    out.append(row(test, "us_per_particle_step", "us", [s_o["us_per_particle_step"]],
-                   [s_e["us_per_particle_step"]]))
+    out.append(row(test, "us_per_particle_step", "us", [x["us_per_particle_step"] for x in so],
+                   [x["us_per_particle_step"] for x in se]))
     return out
 
 
@@ -247,7 +250,7 @@ def figure(path: Path, counts: dict, runs: pd.DataFrame) -> None:
     import matplotlib.pyplot as plt
 
     fig, axs = plt.subplots(1, 2, figsize=(10, 4))
-    for i, (test, curves) in enumerate(sorted(counts.items())):
+    for i, (test, curves) in enumerate(sorted(counts.items())[:8]):
         for code, ls in (("ours", "-"), ("esys", "--")):
             if code in curves:
                 e, c = curves[code]
@@ -279,6 +282,8 @@ def main(argv=None) -> int:
     ap.add_argument("--tests", nargs="+", default=["viscous", "ch7"], choices=["viscous", "ch7"])
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3], help="viscous seeds")
     ap.add_argument("--rates", nargs="+", default=list(RATES), help="viscous rates")
+    ap.add_argument("--ch7-seeds", type=int, nargs="+", default=[1, 2, 3],
+                    help="packing seeds of the chapter-7 scenes")
     ap.add_argument("--preset", default="quick")
     ap.add_argument("--work", type=Path, default=ROOT / "results/benchmarks/esys_vs_ours_ductile")
     ap.add_argument("--out", type=Path,
@@ -291,6 +296,8 @@ def main(argv=None) -> int:
     ap.add_argument("--esys-wall-mass", action="store_true",
                     help="ESyS's top/bottom walls integrated with our loading.wall_mass "
                     "instead of ESyS's applyForceToWall")
+    ap.add_argument("--esys-workers", type=int, default=1,
+                    help="ESyS worker processes (domain split along x; 1: the table's runs)")
     ap.add_argument("--set", action="append", default=[],
                     help="our spec override key=json (ESyS reads it where it applies)")
     a = ap.parse_args(argv)
@@ -315,7 +322,7 @@ def main(argv=None) -> int:
             if a.only in (None, "esys"):
                 print(f"[esys] {name} (load {os.getloadavg()[0]:.1f})", flush=True)
                 run_esys(esys_args(sp, pk, gp, o_esys, kind == "ch7", a.esys_double,
-                                   a.esys_wall_mass), o_esys, slots)
+                                   a.esys_wall_mass, a.esys_workers), o_esys, slots)
         except Exception as e:  # report all, table of what finished
             errors.append(str(e))
             print("FAILED:", e, flush=True)
@@ -352,18 +359,32 @@ def main(argv=None) -> int:
         rows += viscous_rows(v)
     counts = {}
     for _scene, _variant, test in CH7:
-        for code in ("ours", "esys"):
-            if (test, code) in summaries:
-                ts = summaries[(test, code)][1]
-                counts.setdefault(test, {})[code] = (wall_extension(ts),
-                                                     layer_count(a.work / code / test, ts))
-        if (test, "ours") in summaries and (test, "esys") in summaries:
-            s_o, s_e = summaries[(test, "ours")][0], summaries[(test, "esys")][0]
-            ff = np.nanmin([s_o["first_fracture_strain"], s_e["first_fracture_strain"]])
-            c = esys_run.broken_vs_strain(*counts[test]["ours"], *counts[test]["esys"], ff)
-            c.insert(0, "test", test)
-            curves.append(c)
-            rows += ch7_rows(test, s_o, s_e, c)
+        pairs, runs_o, runs_e, per_seed = [], [], [], []
+        for seed in a.ch7_seeds:
+            name = ch7_name(test, seed)
+            for code in ("ours", "esys"):
+                if (name, code) in summaries:
+                    ts = summaries[(name, code)][1]
+                    counts.setdefault(name, {})[code] = (wall_extension(ts),
+                                                         layer_count(a.work / code / name, ts))
+            if (name, "ours") in summaries and (name, "esys") in summaries:
+                s_o, s_e = summaries[(name, "ours")][0], summaries[(name, "esys")][0]
+                pairs.append((s_o, s_e))
+                runs_o.append(counts[name]["ours"])
+                runs_e.append(counts[name]["esys"])
+                c = esys_run.broken_vs_strain(*counts[name]["ours"], *counts[name]["esys"],
+                                              first_fracture(s_o, s_e))
+                c.insert(0, "seed", seed)
+                c.insert(0, "test", test)
+                per_seed.append(c)
+        if pairs:
+            ff = np.nanmin([first_fracture(o, e) for o, e in pairs] + [np.inf])
+            pooled = esys_run.pooled_broken_vs_strain(runs_o, runs_e,
+                                                      ff if np.isfinite(ff) else np.nan)
+            pooled.insert(0, "seed", "sum")
+            pooled.insert(0, "test", test)
+            curves += per_seed + [pooled]
+            rows += ch7_rows(test, pairs, pooled)
     a.out.parent.mkdir(parents=True, exist_ok=True)
     out_csv = a.out if not a.tag else a.out.with_name(a.out.stem + f"_{a.tag}.csv")
     runs.to_csv(out_csv.with_name(out_csv.stem + "_runs.csv"), index=False)
@@ -379,6 +400,12 @@ def main(argv=None) -> int:
     if errors:
         print(f"{len(errors)} job(s) failed", flush=True)
     return 0
+
+
+def first_fracture(s_o: dict, s_e: dict) -> float:
+    """The earlier first-fracture strain of two run summaries (NaN if neither fractured)."""
+    v = [x for x in (s_o["first_fracture_strain"], s_e["first_fracture_strain"]) if x == x]
+    return min(v) if v else float("nan")
 
 
 def layer_count(run_dir: Path, ts: pd.DataFrame) -> np.ndarray:

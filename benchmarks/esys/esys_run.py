@@ -135,14 +135,22 @@ def broken_vs_strain(strain_a, counts_a, strain_b, counts_b, first_fracture: flo
     one at or after ``first_fracture`` (the earlier of the two runs' first fractures) up to the
     smaller of the two final strains: columns ``strain, a, b, rel_dev = |a - b| / b, pass``
     (rel_dev <= tol; b is the reference). Empty when no fracture (NaN first_fracture)."""
+    return pooled_broken_vs_strain([(strain_a, counts_a)], [(strain_b, counts_b)],
+                                   first_fracture, spacing, tol)
+
+
+def pooled_broken_vs_strain(runs_a, runs_b, first_fracture: float, spacing: float = 0.01,
+                            tol: float = 0.20) -> pd.DataFrame:
+    """:func:`broken_vs_strain` of the sums over paired runs (e.g. seeds): ``runs_a``,
+    ``runs_b`` lists of (strain, counts); the grid ends at the smallest final strain of all."""
     cols = ["strain", "a", "b", "rel_dev", "pass"]
     if not np.isfinite(first_fracture):
         return pd.DataFrame(columns=cols)
-    end = min(float(np.max(strain_a)), float(np.max(strain_b)))
+    end = min(float(np.max(e)) for e, _ in list(runs_a) + list(runs_b))
     k0 = int(np.ceil(first_fracture / spacing - 1e-9))
     grid = spacing * np.arange(max(k0, 1), int(np.floor(end / spacing + 1e-9)) + 1)
-    a = counts_at_strains(strain_a, counts_a, grid)
-    b = counts_at_strains(strain_b, counts_b, grid)
+    a = sum(counts_at_strains(e, c, grid) for e, c in runs_a)
+    b = sum(counts_at_strains(e, c, grid) for e, c in runs_b)
     with np.errstate(divide="ignore", invalid="ignore"):
         rel = np.where(b > 0, np.abs(a - b) / b, np.where(a == b, 0.0, np.inf))
     return pd.DataFrame({"strain": np.round(grid, 10), "a": a, "b": b, "rel_dev": rel,
