@@ -249,16 +249,21 @@ def figure(path: Path, counts: dict, runs: pd.DataFrame) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axs = plt.subplots(1, 2, figsize=(10, 4))
-    for i, (test, curves) in enumerate(sorted(counts.items())[:8]):
-        for code, ls in (("ours", "-"), ("esys", "--")):
-            if code in curves:
-                e, c = curves[code]
-                axs[0].plot(e, c, ls, color=f"C{i}", lw=1,
-                            label=f"{test} ({'ours' if code == 'ours' else 'ESyS'})")
-    axs[0].set_xlabel("extension (side walls)")
-    axs[0].set_ylabel("broken layer bonds")
-    axs[0].legend(fontsize=7)
+    fig, axs = plt.subplots(1, 3, figsize=(14, 4))
+    for k, (_scene, _variant, test) in enumerate(CH7):
+        names = sorted(n for n in counts if n == test or n.startswith(test + "_s"))
+        for i, name in enumerate(names):
+            for code, ls in (("ours", "-"), ("esys", "--")):
+                if code in counts[name]:
+                    e, c = counts[name][code]
+                    axs[k].plot(e, c, ls, color=f"C{i}", lw=1,
+                                label=f"{name} ({'ours' if code == 'ours' else 'ESyS'})")
+        axs[k].set_xlabel("extension (side walls)")
+        axs[k].set_ylabel("broken layer bonds")
+        axs[k].set_title(test, fontsize=8)
+        if names:
+            axs[k].legend(fontsize=6)
+    axs = axs[1:]
     v = runs[runs["kind"] == "viscous"] if len(runs) else runs
     for (code, seed), g in (v.groupby(["code", "seed"]) if len(v) else []):
         g = g.sort_values("strain_rate")
@@ -268,6 +273,7 @@ def figure(path: Path, counts: dict, runs: pd.DataFrame) -> None:
     axs[1].set_xlabel("strain rate d ln W / dt")
     axs[1].set_ylabel("steady differential stress")
     axs[1].set_xlim(left=0)
+    axs[1].ticklabel_format(axis="x", style="sci", scilimits=(0, 0))
     if len(v):
         axs[1].legend(fontsize=6)
     fig.suptitle("ours (YADE) vs ESyS-Particle 2.3.5, same packings: ch. 7 quick scenes and the "
