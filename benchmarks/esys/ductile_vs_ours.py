@@ -37,9 +37,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import subprocess
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -52,10 +50,14 @@ from analysis import boudinage, viscous  # noqa: E402
 from analysis.run_io import load_events, load_snapshots, load_timeseries  # noqa: E402
 from analysis.strain import wall_extension  # noqa: E402
 from benchmarks.esys import esys_run, geo  # noqa: E402
-from benchmarks.esys.vs_ours import Slots, deep_set, make_packing, run_ours  # noqa: E402
+from benchmarks.esys.vs_ours import (  # noqa: E402
+    Slots,
+    deep_set,
+    esys_process,
+    make_packing,
+    run_ours,
+)
 
-HERE = Path(__file__).resolve().parent
-ESYS = "/usr/bin/esysparticle"
 RATES = ("1.0e-4", "2.0e-4", "4.0e-4", "8.0e-4")
 CH7 = (("ch7_rotation", "c0.01_d10.s1", "ch7_c0.01_f0.01"),
        ("ch7_structure", "c0.1_f0.01", "ch7_c0.1_f0.01"))
@@ -98,26 +100,11 @@ def esys_args(spec: dict, pk: dict, geo_path: Path, out: Path, ch7: bool, double
 
 
 def run_esys(args: dict, out: Path, slots) -> None:
-    if (out / "meta.json").exists():
+    meta = esys_process("esys_ductile.py", args, out, slots)
+    if meta is None:
         return
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "args.json").write_text(json.dumps(args, indent=1))
-    cmd = ["nice", "-n", "10", "mpirun", "--allow-run-as-root", "--oversubscribe", "--mca",
-           "mpi_yield_when_idle", "1", "-np", str(int(args["workers"]) + 1), ESYS,
-           str(HERE / "esys_ductile.py"), "--args", str(out / "args.json")]
-    with slots(2), open(out / "run.log", "w") as log:
-        load0 = os.getloadavg()[0]
-        t0 = time.time()
-        p = subprocess.run(cmd, cwd=out, stdout=subprocess.PIPE, stderr=log, text=True)
-        wall = time.time() - t0
-    (out / "run.stdout").write_text(p.stdout)
-    res = [ln for ln in p.stdout.splitlines() if ln.startswith("RESULT ")]
-    if p.returncode or not res:
-        raise RuntimeError(f"ESyS run {out} failed (rc {p.returncode}); see {out}/run.log")
-    meta = json.loads(res[-1][7:])
     info = esys_run.to_run_dir(out / "esys", out, int(args["record_every"]))
-    meta.update({"wall_s_total": wall, "n_particles": meta["particles"], "load_start": load0,
-                 "load_end": os.getloadavg()[0], **info})
+    meta.update({"n_particles": meta["particles"], **info})
     (out / "meta.json").write_text(json.dumps(meta, indent=1))
 
 

@@ -48,14 +48,8 @@ import os
 import sys
 import time
 
-
-def ramp(step, t0, t1):
-    if step <= t0:
-        return 0.0
-    if step >= t1 or t1 <= t0:
-        return 1.0
-    return (step - t0) / (t1 - t0)
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # ESyS runs this as a script
+from esys_bonded import ramp  # noqa: E402  (the same ramp as our controllers)
 
 DOUBLE_MASKS = {"thesis": (0, 0, 1, 1), "layer_layer": (1, 1, 1, 1)}
 

@@ -208,26 +208,36 @@ def esys_args(kind: str, spec: dict, pk: dict, dt: float, geo_path: Path, out: P
     }
 
 
-def run_esys(args: dict, out: Path, slots) -> None:
+def esys_process(script: str, args: dict, out: Path, slots) -> dict | None:
+    """Run ``benchmarks/esys/<script>`` under ESyS (``mpirun``, nice 10, 1 master +
+    ``args["workers"]`` (1) workers, both slots) with ``out/args.json``; its ``RESULT`` json
+    plus wall_s_total and the load average at the start and end. None when ``out/meta.json``
+    exists (finished before); RuntimeError when the run fails."""
     if (out / "meta.json").exists():
-        return
+        return None
     out.mkdir(parents=True, exist_ok=True)
     (out / "args.json").write_text(json.dumps(args, indent=1))
     cmd = ["nice", "-n", "10", "mpirun", "--allow-run-as-root", "--oversubscribe", "--mca",
-           "mpi_yield_when_idle", "1", "-np", "2", ESYS, str(HERE / "esys_bonded.py"),
-           "--args", str(out / "args.json")]
+           "mpi_yield_when_idle", "1", "-np", str(int(args.get("workers", 1)) + 1), ESYS,
+           str(HERE / script), "--args", str(out / "args.json")]
     with slots(2), open(out / "run.log", "w") as log:
+        load0 = os.getloadavg()[0]
         t0 = time.time()
         p = subprocess.run(cmd, cwd=out, stdout=subprocess.PIPE, stderr=log, text=True)
         wall = time.time() - t0
-    log_txt = p.stdout
-    (out / "run.stdout").write_text(log_txt)
-    res = [ln for ln in log_txt.splitlines() if ln.startswith("RESULT ")]
+    (out / "run.stdout").write_text(p.stdout)
+    res = [ln for ln in p.stdout.splitlines() if ln.startswith("RESULT ")]
     if p.returncode or not res:
         raise RuntimeError(f"ESyS run {out} failed (rc {p.returncode}); see {out}/run.log")
-    meta = json.loads(res[-1][7:])
-    meta.update({"wall_s_total": wall, "n_particles": None})
-    (out / "meta.json").write_text(json.dumps(meta, indent=1))
+    return {**json.loads(res[-1][7:]), "wall_s_total": wall, "load_start": load0,
+            "load_end": os.getloadavg()[0]}
+
+
+def run_esys(args: dict, out: Path, slots) -> None:
+    meta = esys_process("esys_bonded.py", args, out, slots)
+    if meta is not None:
+        meta["n_particles"] = None
+        (out / "meta.json").write_text(json.dumps(meta, indent=1))
 
 
 def ours_series(out: Path) -> pd.DataFrame:
