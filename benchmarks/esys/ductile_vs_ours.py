@@ -61,6 +61,8 @@ from benchmarks.esys.vs_ours import (  # noqa: E402
 RATES = ("1.0e-4", "2.0e-4", "4.0e-4", "8.0e-4")
 CH7 = (("ch7_rotation", "c0.01_d10.s1", "ch7_c0.01_f0.01"),
        ("ch7_structure", "c0.1_f0.01", "ch7_c0.1_f0.01"))
+# the thesis's structure type of a scene (digest ch. 7: c 0.1, f 0.01 -> drawn boudins, necks)
+THESIS_STRUCTURE = {"ch7_c0.1_f0.01": "drawn"}
 RECORD_EVERY = 100
 
 
@@ -214,6 +216,7 @@ def ch7_rows(test: str, pairs: list, curve: pd.DataFrame) -> list[dict]:
     st = row(test, "structure_type", "-", [], [])
     same = sum(o["structure"] == e["structure"] for o, e in pairs)
     st.update({"ours": ", ".join(o["structure"] for o in so),
+               "thesis": THESIS_STRUCTURE.get(test, float("nan")),
                "esys": ", ".join(e["structure"] for e in se), "target": "same type",
                "pass": "yes" if same == len(pairs) else f"no ({same} of {len(pairs)} seeds)",
                "n_ours": len(pairs), "n_esys": len(pairs), "ours_over_esys": float("nan")})

@@ -353,9 +353,16 @@ def table(runs: pd.DataFrame, c_micro: float) -> pd.DataFrame:
 def markdown(tab: pd.DataFrame) -> str:
     """The table as markdown: mean +/- std (n) per code."""
 
+    def num(x):
+        try:
+            return float(x)
+        except (TypeError, ValueError):  # a category (the structure types of ductile_vs_ours)
+            return None
+
     def f(m, sd, n):
-        if isinstance(m, str):  # a category (e.g. the structure type of ductile_vs_ours.py)
-            return m
+        if num(m) is None:
+            return str(m)
+        m, sd, n = num(m), num(sd), int(num(n) or 0)
         if not n:
             return "-"
         if not np.isfinite(sd):
@@ -365,11 +372,13 @@ def markdown(tab: pd.DataFrame) -> str:
     lines = ["| test | quantity | ours | ESyS | ours / ESyS | thesis | target | pass |",
              "|---|---|---|---|---|---|---|---|"]
     for _, r in tab.iterrows():
-        th = "" if not np.isfinite(r["thesis"]) else f"{r['thesis']:.4g}"
+        t = num(r["thesis"])
+        th = str(r["thesis"]) if t is None else "" if not np.isfinite(t) else f"{t:.4g}"
         lines.append(f"| {r['test']} | {r['quantity']} | "
                      f"{f(r['ours'], r['ours_std'], r['n_ours'])} | "
                      f"{f(r['esys'], r['esys_std'], r['n_esys'])} | {r['ours_over_esys']:.3f} | "
-                     f"{th} | {r['target']} | {r['pass']} |")
+                     f"{th} | {'' if pd.isna(r['target']) else r['target']} | "
+                     f"{'' if pd.isna(r['pass']) else r['pass']} |")
     return "\n".join(lines) + "\n"
 
 
