@@ -132,7 +132,8 @@ def ch7_jobs(a, extra) -> list:
     from scenes import ch7
 
     jobs = []
-    for (scene, variant, test), seed in ((c, s) for c in CH7 for s in a.ch7_seeds):
+    for (scene, variant, test), seed in ((c, s) for c in CH7 for s in a.ch7_seeds
+                                         if not a.ch7_tests or c[2] in a.ch7_tests):
         sp = resolved(scene, variant, a.preset, {**extra, "seed": seed})
         sp["run"]["record_every"] = sp["run"]["events_every"] = RECORD_EVERY
         pk_path = a.work / "packings" / f"{scene}_{variant}_seed{sp['seed']}.npz"
@@ -280,6 +281,8 @@ def main(argv=None) -> int:
     ap.add_argument("--rates", nargs="+", default=list(RATES), help="viscous rates")
     ap.add_argument("--ch7-seeds", type=int, nargs="+", default=[1, 2, 3],
                     help="packing seeds of the chapter-7 scenes")
+    ap.add_argument("--ch7-tests", nargs="*", default=None, choices=[c[2] for c in CH7],
+                    help="only these chapter-7 tests (default: both)")
     ap.add_argument("--preset", default="quick")
     ap.add_argument("--work", type=Path, default=ROOT / "results/benchmarks/esys_vs_ours_ductile")
     ap.add_argument("--out", type=Path,
