@@ -16,6 +16,7 @@ sys.path.insert(0, str(ROOT))
 from workflow import claims_ledger, extremes_tables, reporting, specs  # noqa: E402, F401
 from workflow.environment import setup_environment, venv_python  # noqa: E402
 from workflow.runs import RunPaths, run_inputs  # noqa: E402, F401 - run_inputs: rules
+from workflow.ch6_runs import BOUDINAGE, HYDROFRAC, Ch6Runs  # noqa: E402, F401 - rules
 
 config.update(specs.with_includes(config, ROOT))
 # the schema (workflow/schemas/config.schema.yaml, its family list from the registry) and every
@@ -56,6 +57,7 @@ include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/calibration.smk"
 include: "workflow/rules/ch6_pure_shear.smk"
+include: "workflow/rules/ch6.smk"
 include: "workflow/rules/ch7.smk"
 include: "workflow/rules/ch8.smk"
 include: "workflow/rules/ch9.smk"
@@ -78,6 +80,7 @@ rule all:
         "results/tables/viscosity_6_3.csv",
         "results/figures/fig_6_6.png",
         "results/figures/fig_6_7.png",
+        rules.ch6.input,
         rules.ch7.input,
         rules.ch8.input,
         rules.ch9.input,

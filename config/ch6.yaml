@@ -166,15 +166,22 @@ scenes:
       loading: {confining_stress: 1000.0, wall_mass: 1.0, t0: 500, t1: 500}
       run: {steps: 1, record_every: 100, events_every: 100, snapshot_every: 1000,
             vtk_every: 0, checkpoint_every: 0, keep_checkpoints: 1, progress_seconds: 30,
-            max_steps: 200000, max_wall_s: 3600}
+            max_steps: 200000, max_wall_s: 3600,
+            # a run a guard stops (e.g. the fluid's density band at quick, docs/results) is
+            # this study's result: its claims are reported as not reproduced, with the cause
+            keep_stopped: true}
       guards: {max_speed: 5.0}
     presets:
-      # CI: a 2 x 2 cm block (~250 discs), notch 3 x 5 mm, 8 mm travel: ~15k steps
+      # CI: a 2 x 2 cm block (~290 discs), notch 3 x 5 mm, piston at 10 cm/s, 4 mm travel:
+      # ~4800 steps
       smoke:
         packing: {width: 0.02, height: 0.02, r_min: 4.0e-4, r_max: 8.0e-4}
-        pump: {notch_width: 0.003, notch_depth: 0.005, column_height: 0.012, travel: 0.006}
+        pump: {notch_width: 0.003, notch_depth: 0.005, column_height: 0.012,
+               piston_speed: 0.1, ramp_time: 0.005, travel: 0.004, frame_steps: 250}
         fluid: {dx: 1.0e-3}
-        run: {record_every: 50, progress_seconds: 5}
+        material: {dt_factor: 0.8}
+        # tip frames every 250 steps: ~19 frames over the ~4600-step smoke run
+        run: {record_every: 50, snapshot_every: 500, progress_seconds: 5}
       # quick: dx = 1 mm, so the notch is 8 mm deep (a multiple of dx; tip at 42 mm)
       quick:
         pump: {notch_depth: 0.008}
@@ -183,7 +190,7 @@ scenes:
         packing: {r_min: 2.5e-4, r_max: 5.0e-4}
         fluid: {dx: 5.0e-4}
     preset_variants:
-      smoke: [mu0.5.s1]
+      smoke: [mu0.01.s1, mu0.5.s1]
     grids:
       - name: "mu{mu}.s{seed}"
         axes:
@@ -225,7 +232,10 @@ scenes:
                 confining_stress: 2.0, wall_mass: 0.01}
       run: {steps: 1, record_every: 100, events_every: 100, snapshot_every: 1000,
             vtk_every: 0, checkpoint_every: 0, keep_checkpoints: 1, progress_seconds: 30,
-            max_steps: 200000, max_wall_s: 3600}
+            max_steps: 200000, max_wall_s: 3600,
+            # a run a guard stops (e.g. the fluid's density band at quick, docs/results) is
+            # this study's result: its claims are reported as not reproduced, with the cause
+            keep_stopped: true}
       guards: {max_speed: 5.0}
     presets:
       # CI: a 20 x 3.2 mm layer between 4 mm matrix layers, to eps_yy = 0.1
@@ -239,11 +249,11 @@ scenes:
         geometry: {matrix_thickness: 0.012}
         fluid: {dx: 5.0e-4}
     preset_variants:
-      smoke: [mu1.s1]
+      smoke: [mu1.s1, mu10.s1]
     grids:
       - name: "mu{mu}.s{seed}"
         axes:
           mu: {key: fluid.viscosity, values: [0.5, 1.0, 2.0, 5.0, 10.0]}
           seed: {key: seed, values: [1, 2, 3]}
         preset_values:
-          smoke: {mu: [1.0], seed: [1]}
+          smoke: {mu: [1.0, 10.0], seed: [1]}
