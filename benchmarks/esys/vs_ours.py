@@ -18,7 +18,8 @@ Both runs' time series go through the same reduction (analysis.bonded.run_row: p
 Young's modulus; analysis.mohr.mohr_coulomb_fit per seed: friction angle, cohesion).
 
 Writes ``results/benchmarks/esys_vs_ours.csv`` (test, quantity, unit, ours, esys, thesis, target,
-pass, plus ours_std, esys_std, n_ours, n_esys) and ``esys_vs_ours_runs.csv`` (one row per run).
+pass, plus ours_std, esys_std, n_ours, n_esys; ``--extra-tables``: the rows of items 3(b), (c),
+benchmarks/esys/ductile_vs_ours.py, appended) and ``esys_vs_ours_runs.csv`` (one row per run).
 Runs are kept under ``results/benchmarks/esys_vs_ours/`` and not redone when finished.
 Jobs: at most ``--slots`` (2) busy processes; an ESyS job (master + 1 worker) takes both.
 """
@@ -164,7 +165,7 @@ def run_ours(spec: dict, packing: Path, out: Path, slots) -> None:
     env = dict(os.environ, OMP_WAIT_POLICY="PASSIVE", OMP_NUM_THREADS="1",
                NUMBA_CACHE_DIR=str(ROOT / ".numba_cache"))
     with slots(1), open(out / "run.log", "w") as log:
-        subprocess.run(["nice", "-n", "5", sys.executable, "-m", "scenes.run_scene", "--spec",
+        subprocess.run(["nice", "-n", "10", sys.executable, "-m", "scenes.run_scene", "--spec",
                         str(out / "spec.json"), "--packing", str(packing), "--out", str(out)],
                        check=True, cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT)
 
@@ -207,26 +208,36 @@ def esys_args(kind: str, spec: dict, pk: dict, dt: float, geo_path: Path, out: P
     }
 
 
-def run_esys(args: dict, out: Path, slots) -> None:
+def esys_process(script: str, args: dict, out: Path, slots) -> dict | None:
+    """Run ``benchmarks/esys/<script>`` under ESyS (``mpirun``, nice 10, 1 master +
+    ``args["workers"]`` (1) workers, both slots) with ``out/args.json``; its ``RESULT`` json
+    plus wall_s_total and the load average at the start and end. None when ``out/meta.json``
+    exists (finished before); RuntimeError when the run fails."""
     if (out / "meta.json").exists():
-        return
+        return None
     out.mkdir(parents=True, exist_ok=True)
     (out / "args.json").write_text(json.dumps(args, indent=1))
-    cmd = ["nice", "-n", "5", "mpirun", "--allow-run-as-root", "--oversubscribe", "--mca",
-           "mpi_yield_when_idle", "1", "-np", "2", ESYS, str(HERE / "esys_bonded.py"),
-           "--args", str(out / "args.json")]
+    cmd = ["nice", "-n", "10", "mpirun", "--allow-run-as-root", "--oversubscribe", "--mca",
+           "mpi_yield_when_idle", "1", "-np", str(int(args.get("workers", 1)) + 1), ESYS,
+           str(HERE / script), "--args", str(out / "args.json")]
     with slots(2), open(out / "run.log", "w") as log:
+        load0 = os.getloadavg()[0]
         t0 = time.time()
         p = subprocess.run(cmd, cwd=out, stdout=subprocess.PIPE, stderr=log, text=True)
         wall = time.time() - t0
-    log_txt = p.stdout
-    (out / "run.stdout").write_text(log_txt)
-    res = [ln for ln in log_txt.splitlines() if ln.startswith("RESULT ")]
+    (out / "run.stdout").write_text(p.stdout)
+    res = [ln for ln in p.stdout.splitlines() if ln.startswith("RESULT ")]
     if p.returncode or not res:
         raise RuntimeError(f"ESyS run {out} failed (rc {p.returncode}); see {out}/run.log")
-    meta = json.loads(res[-1][7:])
-    meta.update({"wall_s_total": wall, "n_particles": None})
-    (out / "meta.json").write_text(json.dumps(meta, indent=1))
+    return {**json.loads(res[-1][7:]), "wall_s_total": wall, "load_start": load0,
+            "load_end": os.getloadavg()[0]}
+
+
+def run_esys(args: dict, out: Path, slots) -> None:
+    meta = esys_process("esys_bonded.py", args, out, slots)
+    if meta is not None:
+        meta["n_particles"] = None
+        (out / "meta.json").write_text(json.dumps(meta, indent=1))
 
 
 def ours_series(out: Path) -> pd.DataFrame:
@@ -342,7 +353,16 @@ def table(runs: pd.DataFrame, c_micro: float) -> pd.DataFrame:
 def markdown(tab: pd.DataFrame) -> str:
     """The table as markdown: mean +/- std (n) per code."""
 
+    def num(x):
+        try:
+            return float(x)
+        except (TypeError, ValueError):  # a category (the structure types of ductile_vs_ours)
+            return None
+
     def f(m, sd, n):
+        if num(m) is None:
+            return str(m)
+        m, sd, n = num(m), num(sd), int(num(n) or 0)
         if not n:
             return "-"
         if not np.isfinite(sd):
@@ -352,11 +372,13 @@ def markdown(tab: pd.DataFrame) -> str:
     lines = ["| test | quantity | ours | ESyS | ours / ESyS | thesis | target | pass |",
              "|---|---|---|---|---|---|---|---|"]
     for _, r in tab.iterrows():
-        th = "" if not np.isfinite(r["thesis"]) else f"{r['thesis']:.4g}"
+        t = num(r["thesis"])
+        th = str(r["thesis"]) if t is None else "" if not np.isfinite(t) else f"{t:.4g}"
         lines.append(f"| {r['test']} | {r['quantity']} | "
                      f"{f(r['ours'], r['ours_std'], r['n_ours'])} | "
                      f"{f(r['esys'], r['esys_std'], r['n_esys'])} | {r['ours_over_esys']:.3f} | "
-                     f"{th} | {r['target']} | {r['pass']} |")
+                     f"{th} | {'' if pd.isna(r['target']) else r['target']} | "
+                     f"{'' if pd.isna(r['pass']) else r['pass']} |")
     return "\n".join(lines) + "\n"
 
 
@@ -410,6 +432,9 @@ def main(argv=None) -> int:
     ap.add_argument("--geo-packings", type=Path, nargs="+", default=None,
                     help="LSMGeometry files (e.g. benchmarks/esys/gengeo_packing.py) used as the "
                     "packings instead of packing.make_packing; seeds are their ranks 1..n")
+    ap.add_argument("--extra-tables", type=Path, nargs="*", default=[],
+                    help="tables of the same columns appended to this one (e.g. "
+                    "benchmarks/esys/ductile_vs_ours.py's esys_vs_ours_ductile.csv)")
     a = ap.parse_args(argv)
     if a.geo_packings:
         a.seeds = list(range(1, len(a.geo_packings) + 1))
@@ -511,6 +536,7 @@ def main(argv=None) -> int:
     out_csv.parent.mkdir(parents=True, exist_ok=True)
     runs.to_csv(out_csv.with_name(out_csv.stem + "_runs.csv"), index=False)
     tab = table(runs, float(todo[0][3]["material"]["cohesion"]))
+    tab = pd.concat([tab] + [pd.read_csv(p) for p in a.extra_tables], ignore_index=True)
     tab.to_csv(out_csv, index=False)
     figure(out_csv.with_suffix(".png"), min(a.seeds))
     out_csv.with_suffix(".md").write_text(markdown(tab))
