@@ -99,6 +99,21 @@ scenes:
       as_written: {loading: {strain_rate: 4.0e-5, shear_rate: 2.675e-5}}
       swapped: {loading: {strain_rate: 2.675e-5, shear_rate: 4.0e-5}}
 
+  ch8_fidelity_simple:
+    # Issue 16 item 4 (speed vs accuracy, ch. 8): the simple-shear verification (ch8_verify_simple
+    # g0.7, its preset's speed-up) loaded 2x and 4x slower (loading.speedup / 2, / 4: 2x, 4x the
+    # steps), judged against tan(alpha) = gamma (the markers' exact rotation) in
+    # results/tables/speed_accuracy.csv; not part of the chapter's claims.
+    extends: ch8_verify_simple
+    grids:
+      - name: "slow{k}"
+        # paper runs the thesis's rate (speed-up 1): no slower level
+        presets: [smoke, quick]
+        axes:
+          k: {key: loading.speedup, values: [12.5, 6.25]}
+        preset_values:
+          smoke: {k: [62.5]}
+
   ch8_jeffery:
     # 8.4.3, Figs 8-12 .. 8-14: a rigid block (bonded discs, c = 1: never breaks) of width 20
     # and aspect ratio R = length / width 1 .. 20, long axis along the shear, centred in the

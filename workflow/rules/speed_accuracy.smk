@@ -1,7 +1,8 @@
 # Issue 16 item 4: the speed-accuracy trade per scene family, measured (table, recommendation,
 # figure; in the report). Levels are the resolution / loading-rate steps each family already
-# measures (workflow/scripts/speed_accuracy/table.py says which); one extra run: ch. 7's c = 0.01
-# case loaded 4x slower (ch7_fidelity), and our Poiseuille channel at a few resolutions.
+# measures (workflow/scripts/speed_accuracy/table.py says which); extra runs: ch. 7's c = 0.01
+# case loaded 4x slower (ch7_fidelity), ch. 8's simple-shear verification loaded 2x and 4x slower
+# (ch8_fidelity_simple), and our Poiseuille channel at a few resolutions.
 
 # the resolutions of the Poiseuille levels (n_across; PoiseuilleCase's channel, to t = 1 s)
 SA_POISEUILLE = {"smoke": [10, 20], "quick": [10, 20, 30, 40], "paper": [10, 20, 30, 40, 60]}
@@ -17,7 +18,14 @@ SA_TOLERANCE = {
                       "macro_viscosity": 0.10, "rate_independent_stress": 0.10},
     "ch7": {"structure_same": 0.0, "n_blocks": 0.25, "block_length_mean": 0.25,
             "n_broken": 0.25, "mean_angle_to_layer": 0.25, "frac_tensile": 0.25},
+    # issue 13's verification target: vertical markers within 2 deg of atan(gamma) (35 deg at
+    # gamma 0.7): 2 / 35 relative; the interior's shear rate within the same share of the walls'
+    "ch8": {"marker_angle_error": 2.0 / 35.0, "interior_rate_error": 2.0 / 35.0},
 }
+# ch. 8's levels: the simple-shear verification at its preset's speed-up and loaded slower
+SA_CH8 = [("ch8_verify_simple", "g0.7")] + [
+    ("ch8_fidelity_simple", v) for v in specs.preset_variants(config, "ch8_fidelity_simple",
+                                                               PRESET)]
 
 
 localrules:
@@ -48,9 +56,11 @@ rule speed_accuracy_table:
         coupling="results/benchmarks/coupling.csv",
         ch7_quick=f"results/tables/ch7/{CH7_FIDELITY['c0.01_f0.01']}/summary.json",
         ch7_fine="results/tables/ch7/ch7_fidelity/c0.01_f0.01/summary.json",
+        ch8=[f"results/tables/ch8/{s}/{v}/summary.json" for s, v in SA_CH8],
         # the runs behind the levels, for the report's provenance labels
         runs=[f"{RUN_ROOT}/{CH7_FIDELITY['c0.01_f0.01']}/spec.json",
               f"{RUN_ROOT}/ch7_fidelity/c0.01_f0.01/spec.json"]
+        + [f"{RUN_ROOT}/{s}/{v}/spec.json" for s, v in SA_CH8]
         + PATHS.scene_run_files("ch6_coupling_bench", CH6_BENCH, "spec.json"),
     output:
         table=REPORT.table("results/tables/speed_accuracy.csv", "speed vs accuracy", "speed",

@@ -10,7 +10,10 @@ BLOCK = ["ch8_jeffery"]
 LAYER = ["ch8_layer", "ch8_rate", "ch8_indip", "ch8_subsimple", "ch8_pure_stage",
          "ch8_two_stage", "ch8_one_stage", "ch8_simple_stage"]
 SCENES = VERIFY + BLOCK + LAYER
-KIND = {**{s: "verification" for s in VERIFY}, **{s: "block" for s in BLOCK},
+# the verification loaded slower, for the speed-accuracy table (workflow/rules/speed_accuracy.smk):
+# analysed like a verification run, not one of the chapter's scenes (claims, cost, figures)
+FIDELITY = ["ch8_fidelity_simple"]
+KIND = {**{s: "verification" for s in VERIFY + FIDELITY}, **{s: "block" for s in BLOCK},
         **{s: "layer" for s in LAYER}}
 
 

@@ -10,7 +10,11 @@ Families and their evidence (each a table the workflow already makes, or one ext
 - coupled 6.3: the coupling benchmark's resolution and coupling-interval cases, the relative
   error of the measured viscosity against the applied one;
 - chapter 7: the quick run of c = 0.01 (ch7_rotation) against the same case loaded 4x slower
-  (ch7_fidelity): the structure and block/fracture numbers, one seed each.
+  (ch7_fidelity): the structure and block/fracture numbers, one seed each;
+- chapter 8: the simple-shear verification of the matrix (ch8_verify_simple) at its preset's
+  speed-up and loaded 2x / 4x slower (ch8_fidelity_simple), against the exact answer: the
+  vertical markers' mean angle against atan(gamma), and the interior's shear rate (from the
+  markers) against the walls' applied rate.
 """
 
 import json
@@ -103,6 +107,19 @@ for lv in levels:
     lv["structure_same"] = 1.0 if lv["structure"] == fine_structure else 0.0
 parts.append(level_rows("ch7", "c = 0.01, f = 0.01, dip 10 (one seed)", levels, TOL["ch7"],
                         references={"structure_same": 1.0}))
+
+# chapter 8: the simple-shear verification at its speed-up and slower (exact references)
+levels = []
+for path in sm.input.ch8:
+    s = json.loads(Path(path).read_text())
+    levels.append({
+        "level": f"{s['scene']}/{s['variant']} ({s['steps']} steps)",
+        "n_particles": int(s["n_particles"]), "steps": int(s["steps"]),
+        "core_s": float(s["wall_s"]) * int(s.get("threads", 1)),
+        "marker_angle_error": abs(s["vertical_mean_deg"] - s["expected_deg"]) / s["expected_deg"],
+        "interior_rate_error": abs(s["marker_gamma_rate"] / s["wall_gamma_rate"] - 1.0)})
+parts.append(level_rows("ch8", "simple shear of the matrix: loading speed-up", levels, TOL["ch8"],
+                        errors=tuple(TOL["ch8"])))
 
 table = pd.concat(parts, ignore_index=True)
 table.to_csv(sm.output.table, index=False)
