@@ -29,7 +29,10 @@ CH8 = [s for s in CFG["scenes"] if s.startswith("ch8_")]
 
 
 def test_ch8_scenes_resolve_every_preset():
-    assert len(CH8) == 12
+    from workflow.scripts.ch8.inputs import FIDELITY, SCENES
+
+    # the chapter's 12 scenes, plus the speed-accuracy levels (not the chapter's claims)
+    assert len(SCENES) == 12 and sorted(CH8) == sorted(SCENES + FIDELITY)
     for s in CH8:
         assert specs.scene_definition(CFG, s)["family"] == "boudinage_shear"
         for preset in ("smoke", "quick", "paper"):
