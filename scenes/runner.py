@@ -69,6 +69,7 @@ class StepLoop:
         t = time.perf_counter()
         self.stepper.step() if self.stepper is not None else O.step()
         self.in_step += time.perf_counter() - t
+        self.rec.stepped = True
         return O.iter - self.step0
 
     def step(self) -> int:

@@ -90,6 +90,10 @@ class Recorder:
         self.snap_dir = self.work / "snapshots"
         self.snap_dir.mkdir(exist_ok=True)
         self.walls = walls
+        # False until this process has run a step (scenes.runner.StepLoop sets it): before
+        # that YADE's ForceContainer holds no computed forces (its storage is not zeroed: a
+        # step-0 wall force of 1.0 was read once), so record() writes 0 for the forces
+        self.stepped = False
         self.ids = [int(i) for i in particle_ids]
         self.tags = np.asarray(tags)
         self.external = external
@@ -483,6 +487,9 @@ class Recorder:
         row = {"step": step, "time": O.time - self.time0}
         for name, (bid, axis, face, *flags) in self.walls.items():
             row[f"{name}_pos"] = O.bodies[bid].state.pos[axis] + face
+            if not self.stepped:
+                row[f"{name}_force"] = 0.0
+                continue
             f = O.forces.f(bid)[axis]
             if flags and flags[0]:
                 # a force wall (4th entry true): O.forces.f includes the wall's own permanent
@@ -492,7 +499,7 @@ class Recorder:
             row[f"{name}_force"] = f
         for name, ids in self.rows.items():  # boundary rows: sum of their contact forces
             fx = fy = 0.0
-            for i in ids:
+            for i in ids if self.stepped else ():
                 f = O.forces.f(i)
                 fx += f[0]
                 fy += f[1]
